@@ -1,0 +1,21 @@
+# One static library per pipeline stage, in the order the data flows.
+# Each stage's folder says what it computes; Pipeline/ joins them.
+set(FLOWCENTERLINE_STAGES
+  Core        # shared types: meshes, boundaries, errors, progress
+  Surface     # read, clean, orient and check a vessel surface
+  Boundaries  # cut and cap the inlet and outlets
+  Mesh        # tetrahedral mesh of the lumen (TetGen)
+  Flow        # steady incompressible flow (finite volume)
+  Isobars     # isobaric surfaces by marching tetrahedra, split into pieces
+  Tree        # directed centerline tree from the isobar centers
+  Spline      # Catmull-Rom fit through each branch
+  Measurements # radius, length, curvature, tortuosity, stenosis
+  Output      # centerline.vtp, paths.vtp, Markups curves, tree.json
+  Phantoms    # tubes with analytic centerlines, for tests and samples
+  Pipeline    # the whole job, with progress and cancellation
+)
+foreach(stage ${FLOWCENTERLINE_STAGES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()

@@ -1,0 +1,9 @@
+add_library(FlowCenterlineCore STATIC
+  Errors.cxx
+  Progress.cxx
+  TetMesh.cxx
+  CenterlineResult.cxx
+)
+target_include_directories(FlowCenterlineCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(FlowCenterlineCore PUBLIC Eigen3::Eigen)
+set_target_properties(FlowCenterlineCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
