@@ -14,7 +14,13 @@ set(FLOWCENTERLINE_STAGES
   Phantoms    # tubes with analytic centerlines, for tests and samples
   Pipeline    # the whole job, with progress and cancellation
 )
+# Developers working on some stages may build only those:
+# -DFLOWCENTERLINE_ONLY_STAGES="Core;Mesh;Flow".
+set(FLOWCENTERLINE_ONLY_STAGES "" CACHE STRING "Build only these stages (empty: all)")
 foreach(stage ${FLOWCENTERLINE_STAGES})
+  if(FLOWCENTERLINE_ONLY_STAGES AND NOT stage IN_LIST FLOWCENTERLINE_ONLY_STAGES)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

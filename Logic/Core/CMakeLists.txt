@@ -3,6 +3,7 @@ add_library(FlowCenterlineCore STATIC
   Progress.cxx
   TetMesh.cxx
   CenterlineResult.cxx
+  AtomicFile.cxx
 )
 target_include_directories(FlowCenterlineCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineCore PUBLIC Eigen3::Eigen)

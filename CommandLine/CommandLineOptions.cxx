@@ -1,0 +1,204 @@
+#include "CommandLineOptions.h"
+#include "Errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace fc {
+
+namespace {
+
+double ParseNumber(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+  {
+    throw InputError("--" + option + ": '" + text + "' is not a number");
+  }
+  return value;
+}
+
+int ParseInteger(const std::string& option, const std::string& text)
+{
+  const double value = ParseNumber(option, text);
+  if (value != std::floor(value) || std::fabs(value) > 1e9)
+  {
+    throw InputError("--" + option + ": '" + text + "' is not a whole number");
+  }
+  return static_cast<int>(value);
+}
+
+Eigen::Vector3d ParsePoint(const std::string& option, const std::string& text)
+{
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, ','))
+  {
+    values.push_back(ParseNumber(option, part));
+  }
+  if (values.size() != 3)
+  {
+    throw InputError("--" + option + ": '" + text + "' is not a point X,Y,Z (three numbers separated by commas)");
+  }
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+template <class Enum>
+Enum ParseChoice(const std::string& option, const std::string& text, const std::vector<std::pair<std::string, Enum>>& choices)
+{
+  std::string known;
+  for (const auto& choice : choices)
+  {
+    if (choice.first == text)
+    {
+      return choice.second;
+    }
+    known += (known.empty() ? "" : ", ") + choice.first;
+  }
+  throw InputError("--" + option + ": '" + text + "' is not one of " + known);
+}
+
+} // namespace
+
+const char* SharedOptionsHelp()
+{
+  return R"(Endpoints (file coordinates, millimetres):
+  --inlet X,Y,Z            a point on or near the inlet end of the vessel
+  --outlet X,Y,Z           a point on or near an outlet end (repeat for each outlet)
+
+Mesh:
+  --cells-across N         cells across the local vessel diameter inside the lumen (default 10)
+  --min-cells-across N     the input surface is kept when it resolves this many (default 6);
+                           coarser surfaces are refined to --cells-across
+  --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)
+  --radius-edge-ratio F    TetGen quality bound, > 1.1 (default 1.5)
+  --max-edge MM            upper bound on edge lengths, mm (default: none)
+  --no-intersection-check  skip TetGen's self-intersection check (faster; unsafe input may crash TetGen)
+
+Flow (lengths mm, speed mm/s, viscosity Pa*s, density kg/m^3, pressure Pa):
+  --viscosity MU           dynamic viscosity (default 0.0035, blood)
+  --density RHO            density (default 1060, blood)
+  --inlet-speed U          mean inflow speed (default 100 mm/s)
+  --profile P              inflow profile: uniform (default) or parabolic
+  --navier-stokes          include the convective term at the given inlet speed
+  --reynolds RE            Navier-Stokes with U = RE * mu / (rho * inlet diameter)
+  --solver S               coupled (default: Schur-complement CG, exact velocity solves) or simple
+  --tolerance T            relative residual of the pressure solve (default 1e-9)
+  --max-iterations N       outer (Picard/SIMPLE) iteration limit (default 200)
+  --max-linear-iterations N  Krylov iterations per pressure solve (default 2000)
+
+Centerline:
+  --levels N               isobaric levels (default: about one per half radius of length, see below)
+  --level-placement P      arclength (default: centers evenly spaced along each branch) or
+                           uniform (the paper's eq. 7, evenly spaced in pressure)
+  --center C               area (default: area-weighted centroid) or mean (paper eq. 8, mean of triangle centers)
+  --retetrahedralize       march on a Delaunay tetrahedralization of the pressure samples (the paper's variant)
+  --min-quality Q          with --retetrahedralize: drop tetrahedra with q = 12/sqrt(2) V / l_rms^3 <= Q (default 0.1)
+  --link-factor F          R' = F x local radius: largest step between linked isobar centers (default 2.5)
+  --thres1 DEG             thinning: drop a node where the path turns more than DEG degrees (default 75)
+  --thres2 F               thinning: drop a node closer than F x local radius to the previous one (default 0.25)
+  --spline S               centripetal (default) or uniform Catmull-Rom
+  --samples N              spline samples per segment between nodes (default 10)
+
+Output:
+  -o, --output PATH        output file (flow) or folder (extract)
+  --summary-json           print a one-line JSON summary on standard output
+  --quiet                  no progress on standard error
+
+Default number of levels: n = ceil(2 V / (pi r^3)) for lumen volume V and mean
+cap radius r, clamped to [10, 2000]: one level per half radius of the length
+V / (pi r^2). With arc-length placement this is the first, measuring pass.
+)";
+}
+
+CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std::vector<std::string>& extraKeys)
+{
+  CommandLineOptions options;
+  PipelineParameters& p = options.Pipeline;
+  bool haveInlet = false;
+  std::vector<Eigen::Vector3d> outlets;
+  for (int i = first; i < argc; ++i)
+  {
+    std::string argument = argv[i];
+    if (argument.size() < 2 || argument[0] != '-')
+    {
+      options.Positional.push_back(argument);
+      continue;
+    }
+    const std::string key = argument == "-o" ? "output" : argument.substr(argument.rfind('-', 1) == 1 ? 2 : 1);
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        throw InputError(argument + " needs a value");
+      }
+      return argv[++i];
+    };
+    if (key == "inlet")
+    {
+      if (haveInlet)
+      {
+        throw InputError("--inlet: give exactly one inlet");
+      }
+      p.Endpoints.insert(p.Endpoints.begin(), ParsePoint(key, value()));
+      haveInlet = true;
+    }
+    else if (key == "outlet") outlets.push_back(ParsePoint(key, value()));
+    else if (key == "output") options.Output = value();
+    else if (key == "summary-json") options.SummaryJson = true;
+    else if (key == "quiet") options.Quiet = true;
+    else if (key == "cells-across") p.Mesh.CellsAcrossDiameter = ParseNumber(key, value());
+    else if (key == "min-cells-across") p.Mesh.MinimumCellsAcrossDiameter = ParseNumber(key, value());
+    else if (key == "wall-refinement") p.Mesh.WallRefinement = ParseNumber(key, value());
+    else if (key == "radius-edge-ratio") p.Mesh.RadiusEdgeRatio = ParseNumber(key, value());
+    else if (key == "max-edge") p.Mesh.MaxEdgeLength = ParseNumber(key, value());
+    else if (key == "no-intersection-check") p.Mesh.CheckSelfIntersections = false;
+    else if (key == "viscosity") p.Flow.Viscosity = ParseNumber(key, value());
+    else if (key == "density") p.Flow.Density = ParseNumber(key, value());
+    else if (key == "inlet-speed") p.Flow.InletSpeed = ParseNumber(key, value());
+    else if (key == "profile")
+      p.Flow.Profile = ParseChoice<FlowParameters::InletProfile>(key, value(),
+        { { "uniform", FlowParameters::InletProfile::Uniform }, { "parabolic", FlowParameters::InletProfile::Parabolic } });
+    else if (key == "navier-stokes") p.Flow.FlowModel = FlowParameters::Model::NavierStokes;
+    else if (key == "reynolds") p.Flow.Reynolds = ParseNumber(key, value());
+    else if (key == "solver")
+      p.Flow.LinearScheme = ParseChoice<FlowParameters::Solver>(key, value(),
+        { { "coupled", FlowParameters::Solver::Coupled }, { "simple", FlowParameters::Solver::Simple } });
+    else if (key == "tolerance") p.Flow.LinearTolerance = ParseNumber(key, value());
+    else if (key == "max-iterations") p.Flow.MaxIterations = ParseInteger(key, value());
+    else if (key == "max-linear-iterations") p.Flow.MaxLinearIterations = ParseInteger(key, value());
+    else if (key == "levels") p.Centerline.NumberOfLevels = ParseInteger(key, value());
+    else if (key == "level-placement")
+      p.Centerline.Placement = ParseChoice<LevelPlacement>(key, value(),
+        { { "arclength", LevelPlacement::ArcLength }, { "uniform", LevelPlacement::Uniform } });
+    else if (key == "center")
+      p.Centerline.Tree.Center = ParseChoice<IsobarCenter>(key, value(),
+        { { "area", IsobarCenter::AreaCentroid }, { "mean", IsobarCenter::MeanTriangleCenter } });
+    else if (key == "retetrahedralize") p.Centerline.RetetrahedralizeSamples = true;
+    else if (key == "min-quality") p.Centerline.MinimumTetrahedronQuality = ParseNumber(key, value());
+    else if (key == "link-factor") p.Centerline.Tree.LinkRadiusFactor = ParseNumber(key, value());
+    else if (key == "thres1") p.Centerline.Tree.ThinningAngleDegrees = ParseNumber(key, value());
+    else if (key == "thres2") p.Centerline.Tree.ThinningDistanceFactor = ParseNumber(key, value());
+    else if (key == "spline")
+      p.Centerline.Spline.Variant = ParseChoice<CatmullRomVariant>(key, value(),
+        { { "centripetal", CatmullRomVariant::Centripetal }, { "uniform", CatmullRomVariant::Uniform } });
+    else if (key == "samples") p.Centerline.Spline.Samples = ParseNumber(key, value());
+    else if (std::find(extraKeys.begin(), extraKeys.end(), key) != extraKeys.end()) options.Extra[key] = value();
+    else throw InputError("unknown option " + argument + " (see --help)");
+  }
+  p.Endpoints.insert(p.Endpoints.end(), outlets.begin(), outlets.end());
+  if (!outlets.empty() && !haveInlet)
+  {
+    throw InputError("outlets given without --inlet");
+  }
+  if (!options.Positional.empty())
+  {
+    options.Input = options.Positional.front();
+  }
+  return options;
+}
+
+} // namespace fc

@@ -1,0 +1,30 @@
+#pragma once
+// Parsing of the options every subcommand shares: the input, the endpoints and
+// the parameters of each stage. Unknown options and malformed values are
+// InputErrors that name the option.
+#include "FlowCenterlinePipeline.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fc {
+
+struct CommandLineOptions {
+  std::string Input;                  // surface file
+  std::string Output;                 // -o: file (flow) or folder (extract)
+  PipelineParameters Pipeline;
+  bool SummaryJson = false;           // --summary-json: one JSON line on stdout
+  bool Quiet = false;                 // --quiet: no progress on stderr
+  std::vector<std::string> Positional;
+  std::map<std::string, std::string> Extra; // subcommand-specific --key value pairs
+};
+
+// Parses argv[first..]. extraKeys: options (without "--") the subcommand
+// takes besides the shared ones; each takes one value.
+CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std::vector<std::string>& extraKeys = {});
+
+// The shared options, for --help.
+const char* SharedOptionsHelp();
+
+} // namespace fc

@@ -1,0 +1,15 @@
+#pragma once
+// The subcommands of flowcenterline. Each returns the exit status and throws
+// fc::InputError / fc::ComputeError / fc::Cancelled, which main() reports.
+#include <atomic>
+
+namespace fc {
+
+// Set by SIGINT/SIGTERM; long runs stop at their next progress check.
+extern std::atomic<bool> InterruptRequested;
+
+int RunFlowCommand(int argc, char** argv);
+int RunExtractCommand(int argc, char** argv);
+int RunPhantomCommand(int argc, char** argv);
+
+} // namespace fc

@@ -1,0 +1,86 @@
+// flowcenterline: vessel centerlines from steady flow, without a GUI.
+//
+// Exit status: 0 success, 1 usage, 2 bad input, 3 a stage failed,
+// 4 interrupted. Errors go to standard error as "flowcenterline: ...".
+#include "Commands.h"
+#include "Errors.h"
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+namespace fc {
+std::atomic<bool> InterruptRequested{ false };
+}
+
+namespace {
+
+void RequestInterrupt(int)
+{
+  fc::InterruptRequested = true;
+}
+
+void PrintUsage(FILE* stream)
+{
+  std::fprintf(stream,
+    "usage: flowcenterline COMMAND [options]\n\n"
+    "Commands:\n"
+    "  extract   centerlines of a vessel surface: flow -> isobaric surfaces -> tree -> splines\n"
+    "  flow      boundaries, lumen mesh and steady flow only; writes the flow field (.vtu)\n"
+    "  phantom   writes a test vessel with an analytic centerline and prints its endpoints\n\n"
+    "flowcenterline COMMAND --help shows a command's options.\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+  {
+    PrintUsage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 1 : 0;
+  }
+  std::signal(SIGINT, RequestInterrupt);
+  std::signal(SIGTERM, RequestInterrupt);
+  const std::string command = argv[1];
+  try
+  {
+    if (command == "flow")
+    {
+      return fc::RunFlowCommand(argc, argv);
+    }
+    if (command == "extract")
+    {
+      return fc::RunExtractCommand(argc, argv);
+    }
+    if (command == "phantom")
+    {
+      return fc::RunPhantomCommand(argc, argv);
+    }
+    std::fprintf(stderr, "flowcenterline: unknown command '%s'\n", command.c_str());
+    PrintUsage(stderr);
+    return 1;
+  }
+  catch (const fc::InputError& error)
+  {
+    std::fprintf(stderr, "flowcenterline: %s\n", error.what());
+    return 2;
+  }
+  catch (const fc::ComputeError& error)
+  {
+    std::fprintf(stderr, "flowcenterline: %s\n", error.what());
+    return 3;
+  }
+  catch (const fc::Cancelled&)
+  {
+    std::fprintf(stderr, "flowcenterline: interrupted; nothing was written\n");
+    return 4;
+  }
+  catch (const std::exception& error)
+  {
+    std::fprintf(stderr, "flowcenterline: internal error: %s\n", error.what());
+    return 3;
+  }
+}

@@ -1,0 +1,83 @@
+#include "FlowFieldWriter.h"
+#include "AtomicFile.h"
+#include "Errors.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+namespace fc {
+
+vtkUnstructuredGrid* NewFlowFieldGrid(const TetMesh& mesh, const FlowField* field)
+{
+  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, mesh.Points[i].data());
+  }
+  grid->SetPoints(points);
+  grid->Allocate(mesh.NumberOfTetrahedra() + static_cast<vtkIdType>(mesh.Faces.size()));
+  vtkNew<vtkIntArray> boundaryIds;
+  boundaryIds->SetName("BoundaryId");
+  for (const auto& tet : mesh.Tetrahedra)
+  {
+    const vtkIdType ids[4] = { tet[0], tet[1], tet[2], tet[3] };
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+    boundaryIds->InsertNextValue(-1);
+  }
+  for (size_t f = 0; f < mesh.Faces.size(); ++f)
+  {
+    const vtkIdType ids[3] = { mesh.Faces[f][0], mesh.Faces[f][1], mesh.Faces[f][2] };
+    grid->InsertNextCell(VTK_TRIANGLE, 3, ids);
+    boundaryIds->InsertNextValue(mesh.FaceBoundaryIds[f]);
+  }
+  grid->GetCellData()->AddArray(boundaryIds);
+  if (field)
+  {
+    vtkNew<vtkDoubleArray> pressure;
+    pressure->SetName("pressure");
+    pressure->SetNumberOfValues(mesh.NumberOfPoints());
+    vtkNew<vtkDoubleArray> velocity;
+    velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    velocity->SetNumberOfTuples(mesh.NumberOfPoints());
+    for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+    {
+      pressure->SetValue(i, field->Pressure[i]);
+      velocity->SetTuple(i, field->Velocity[i].data());
+    }
+    grid->GetPointData()->AddArray(pressure);
+    grid->GetPointData()->AddArray(velocity);
+    grid->GetPointData()->SetActiveScalars("pressure");
+    grid->GetPointData()->SetActiveVectors("velocity");
+  }
+  return grid;
+}
+
+void WriteFlowField(const std::string& path, const TetMesh& mesh, const FlowField& field)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  grid.TakeReference(NewFlowFieldGrid(mesh, &field));
+  AtomicFile file(path);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(file.TemporaryPath().c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1)
+  {
+    throw InputError(path + ": the flow field could not be written");
+  }
+  file.Commit();
+}
+
+} // namespace fc

@@ -1,0 +1,19 @@
+#pragma once
+// flow.vtu: the lumen mesh with the flow on it, for ParaView or Slicer.
+// Tetrahedra and boundary triangles in one grid; point data "pressure" (Pa)
+// and "velocity" (mm/s); cell data "BoundaryId" (-1 for tetrahedra, the face
+// tag for triangles).
+#include "FlowField.h"
+#include "TetMesh.h"
+
+#include <string>
+
+class vtkUnstructuredGrid;
+
+namespace fc {
+
+vtkUnstructuredGrid* NewFlowFieldGrid(const TetMesh& mesh, const FlowField* field);
+// Writes atomically; throws InputError naming the path on failure.
+void WriteFlowField(const std::string& path, const TetMesh& mesh, const FlowField& field);
+
+} // namespace fc

@@ -1,0 +1,266 @@
+#include "FlowSolver.h"
+#include "FlowBoundaryConditions.h"
+#include "DualMeshOperators.h"
+#include "Errors.h"
+#include "KrylovSolvers.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace fc {
+
+namespace {
+
+using Field3 = DualMeshOperators::Field3;
+using SparseMatrix = DualMeshOperators::SparseMatrix;
+
+const char* const StageName = "Solving flow";
+
+std::string Format(const char* format, double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+// Factorisation of the momentum operator, symmetric (Stokes) or not.
+class MomentumSolver {
+public:
+  void Factor(const SparseMatrix& matrix, bool symmetric)
+  {
+    this->Symmetric = symmetric;
+    if (symmetric)
+    {
+      this->Cholesky = std::make_unique<Eigen::SimplicialLDLT<SparseMatrix>>(matrix);
+      if (this->Cholesky->info() != Eigen::Success)
+      {
+        throw ComputeError("flow solver: the momentum matrix could not be factored (is the mesh connected?)");
+      }
+    }
+    else
+    {
+      this->LU = std::make_unique<Eigen::SparseLU<SparseMatrix>>();
+      this->LU->analyzePattern(matrix);
+      this->LU->factorize(matrix);
+      if (this->LU->info() != Eigen::Success)
+      {
+        throw ComputeError("flow solver: the momentum matrix could not be factored");
+      }
+    }
+  }
+  Field3 Solve(const Field3& rhs) const
+  {
+    return this->Symmetric ? Field3(this->Cholesky->solve(rhs)) : Field3(this->LU->solve(rhs));
+  }
+
+private:
+  bool Symmetric = true;
+  std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrix>> Cholesky;
+  std::unique_ptr<Eigen::SparseLU<SparseMatrix>> LU;
+};
+
+} // namespace
+
+double FlowField::Inflow() const
+{
+  auto it = this->BoundaryFlux.find(InletId);
+  return it == this->BoundaryFlux.end() ? 0.0 : -it->second;
+}
+
+double FlowField::Outflow() const
+{
+  double outflow = 0;
+  for (const auto& entry : this->BoundaryFlux)
+  {
+    if (entry.first >= FirstOutletId)
+    {
+      outflow += entry.second;
+    }
+  }
+  return outflow;
+}
+
+FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const Progress& progress)
+{
+  CheckFlowParameters(parameters);
+  if (mesh.NumberOfTetrahedra() == 0)
+  {
+    throw InputError("mesh: no tetrahedra");
+  }
+  progress.Report(StageName, 0.0, "assembling");
+  const int n = mesh.NumberOfPoints();
+  const PointRoles roles = ClassifyPoints(mesh, parameters);
+  const DualMeshOperators ops(mesh);
+  const double mu = parameters.Viscosity;
+  const bool navierStokes = parameters.FlowModel == FlowParameters::Model::NavierStokes || parameters.Reynolds > 0;
+  const double convectiveDensity = parameters.Density * 1e-6; // kg/m^3 -> units of Pa per (mm/s)^2 * mm
+
+  const SparseMatrix laplacian = ops.Laplacian();
+  progress.Check();
+
+  // Stabilisation tau_T = factor h^2 / mu, with h = 2 sqrt(6) * inradius (the
+  // edge length of a regular tetrahedron): slivers get a small tau, so they
+  // cannot dominate the pressure operator and stall the iterations.
+  std::vector<double> tau(ops.NumberOfTetrahedra());
+  for (int t = 0; t < ops.NumberOfTetrahedra(); ++t)
+  {
+    const double h = 2 * std::sqrt(6.0) * ops.Inradius(t);
+    tau[t] = parameters.StabilizationFactor * h * h / mu;
+  }
+
+  // Darcy part of the preconditioner: conductivity R^2 / (8 mu), R = 2 V / A_wall,
+  // the pipe radius for which mean speed = conductivity * pressure gradient.
+  const double wallArea = mesh.BoundaryArea(WallId);
+  const double hydraulicRadius = wallArea > 0 ? 2 * mesh.Volume() / wallArea : roles.InletDiameter / 2;
+  SparseMatrix darcy = laplacian * (hydraulicRadius * hydraulicRadius / (8 * mu));
+  ImposeIdentityRows(darcy, roles.Outlet);
+  Eigen::SimplicialLDLT<SparseMatrix> darcySolver(darcy);
+  if (darcySolver.info() != Eigen::Success)
+  {
+    throw ComputeError("flow solver: the pressure preconditioner could not be factored (is the mesh connected?)");
+  }
+  const Eigen::VectorXd controlVolumes = ops.ControlVolumes();
+  auto precondition = [&](const Eigen::VectorXd& r) {
+    Eigen::VectorXd fixedFree = r;
+    for (int i = 0; i < n; ++i)
+    {
+      if (roles.Outlet[i])
+      {
+        fixedFree[i] = 0;
+      }
+    }
+    Eigen::VectorXd z = darcySolver.solve(fixedFree);
+    z.array() += mu * r.array() / controlVolumes.array();
+    return z;
+  };
+
+  FlowField field;
+  field.InletSpeed = roles.ImposedSpeed;
+  field.ReynoldsNumber = parameters.Density * roles.ImposedSpeed * roles.InletDiameter * 1e-6 / mu;
+
+  Field3 velocity = roles.Velocity;
+  Eigen::VectorXd pressure = Eigen::VectorXd::Zero(n);
+  MomentumSolver momentum;
+  const int outerLimit = navierStokes ? parameters.MaxIterations : 1;
+  bool converged = false;
+
+  for (int outer = 0; outer < outerLimit && !converged; ++outer)
+  {
+    SparseMatrix operatorMatrix = mu * laplacian;
+    if (navierStokes)
+    {
+      operatorMatrix += ConvectionMatrix(ops, laplacian, velocity, convectiveDensity, mu);
+    }
+    // Lift the prescribed velocities into the right-hand side, then fix them.
+    Field3 lifting = -(operatorMatrix * roles.Velocity);
+    ZeroRows(lifting, roles.Dirichlet);
+    ImposeIdentityRows(operatorMatrix, roles.Dirichlet);
+    momentum.Factor(operatorMatrix, !navierStokes);
+    progress.Check();
+
+    auto solveVelocity = [&](const Eigen::VectorXd& p, const Field3* source) {
+      Field3 rhs = ops.DivergenceTranspose(p);
+      ZeroRows(rhs, roles.Dirichlet);
+      if (source)
+      {
+        rhs += *source;
+      }
+      return momentum.Solve(rhs);
+    };
+    auto applySchur = [&](const Eigen::VectorXd& p) {
+      return Eigen::VectorXd(ops.Divergence(solveVelocity(p, nullptr)) + ops.ApplyStabilization(tau, p));
+    };
+    const Eigen::VectorXd rhs = -ops.Divergence(roles.Velocity) - ops.Divergence(momentum.Solve(lifting));
+
+    auto monitor = [&](int iteration, double residual) {
+      if (iteration % 5 == 0)
+      {
+        const double fraction = navierStokes ? double(outer) / outerLimit : std::min(0.99, iteration / 200.0);
+        progress.Report(StageName, fraction,
+          (navierStokes ? "Picard " + std::to_string(outer + 1) + ", " : std::string()) + "iteration " +
+            std::to_string(iteration) + ", residual " + Format("%.2e", residual));
+      }
+    };
+    Eigen::VectorXd nextPressure = pressure;
+    const KrylovResult krylov = navierStokes
+      ? PreconditionedBiCGStab(applySchur, precondition, rhs, nextPressure, parameters.LinearTolerance,
+          parameters.MaxLinearIterations, monitor)
+      : PreconditionedConjugateGradient(applySchur, precondition, rhs, nextPressure, parameters.LinearTolerance,
+          parameters.MaxLinearIterations, monitor);
+    field.LinearIterations += krylov.Iterations;
+    if (!std::isfinite(krylov.RelativeResidual) || !nextPressure.allFinite())
+    {
+      throw ComputeError("flow solver diverged (non-finite pressure) at outer iteration " + std::to_string(outer + 1) +
+        "; lower the Reynolds number or refine the mesh");
+    }
+    if (!krylov.Converged)
+    {
+      throw ComputeError("flow solver: the pressure did not converge within " +
+        std::to_string(parameters.MaxLinearIterations) + " iterations (relative residual " +
+        Format("%.2e", krylov.RelativeResidual) + "); raise the iteration limit or loosen the tolerance");
+    }
+    const Field3 nextVelocity = solveVelocity(nextPressure, &lifting) + roles.Velocity;
+
+    double change = 1.0;
+    if (outer > 0 || !navierStokes)
+    {
+      change = (nextPressure - pressure).norm() / std::max(nextPressure.norm(), 1e-300);
+    }
+    pressure = nextPressure;
+    velocity = nextVelocity;
+    field.OuterIterations = outer + 1;
+
+    if (navierStokes)
+    {
+      // Momentum residual of the new state with its own convection.
+      SparseMatrix full = mu * laplacian + ConvectionMatrix(ops, laplacian, velocity, convectiveDensity, mu);
+      Field3 residual = full * velocity - ops.DivergenceTranspose(pressure);
+      ZeroRows(residual, roles.Dirichlet);
+      Field3 scale = ops.DivergenceTranspose(pressure);
+      ZeroRows(scale, roles.Dirichlet);
+      const double relative = residual.norm() / std::max(scale.norm(), 1e-300);
+      field.ResidualHistory.push_back(relative);
+      progress.Report(StageName, double(outer + 1) / outerLimit,
+        "Picard " + std::to_string(outer + 1) + ": pressure change " + Format("%.2e", change) + ", residual " +
+          Format("%.2e", relative));
+      if (!std::isfinite(relative) || relative > 1e6)
+      {
+        throw ComputeError("flow solver diverged at Picard iteration " + std::to_string(outer + 1) +
+          "; lower the Reynolds number or refine the mesh");
+      }
+      converged = outer > 0 && change < parameters.PressureTolerance && relative < parameters.ResidualTolerance;
+    }
+    else
+    {
+      field.ResidualHistory.push_back(krylov.RelativeResidual);
+      converged = true;
+    }
+  }
+  if (!converged)
+  {
+    throw ComputeError("flow solver: the pressure did not become steady within " +
+      std::to_string(parameters.MaxIterations) + " iterations (relative residual " +
+      Format("%.2e", field.ResidualHistory.empty() ? 0.0 : field.ResidualHistory.back()) +
+      "); raise the iteration limit or lower the Reynolds number");
+  }
+
+  field.Pressure.assign(pressure.data(), pressure.data() + n);
+  field.Velocity.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    field.Velocity[i] = velocity.row(i).transpose();
+  }
+  field.BoundaryFlux = BoundaryFluxes(mesh, velocity);
+  field.BoundaryMeanPressure = BoundaryMeans(mesh, pressure);
+  progress.Report(StageName, 1.0, "done");
+  return field;
+}
+
+} // namespace fc

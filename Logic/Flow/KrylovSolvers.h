@@ -1,0 +1,119 @@
+#pragma once
+// Matrix-free Krylov methods for the pressure Schur complement, which is never
+// formed: each product costs three velocity solves. Operators are callables
+// y = op(x); monitor(iteration, relativeResidual) may throw to stop.
+#include <Eigen/Core>
+#include <cmath>
+
+namespace fc {
+
+struct KrylovResult {
+  int Iterations = 0;
+  double RelativeResidual = 0;
+  bool Converged = false;
+};
+
+// Preconditioned conjugate gradients for a symmetric positive definite operator.
+template <class Operator, class Preconditioner, class Monitor>
+KrylovResult PreconditionedConjugateGradient(const Operator& apply, const Preconditioner& precondition,
+  const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations, const Monitor& monitor)
+{
+  KrylovResult result;
+  const double bNorm = b.norm();
+  if (bNorm == 0)
+  {
+    x.setZero();
+    result.Converged = true;
+    return result;
+  }
+  Eigen::VectorXd r = b - apply(x);
+  Eigen::VectorXd z = precondition(r);
+  Eigen::VectorXd d = z;
+  double rz = r.dot(z);
+  for (result.Iterations = 0; result.Iterations < maxIterations; ++result.Iterations)
+  {
+    result.RelativeResidual = r.norm() / bNorm;
+    monitor(result.Iterations, result.RelativeResidual);
+    if (!std::isfinite(result.RelativeResidual))
+    {
+      return result;
+    }
+    if (result.RelativeResidual < tolerance)
+    {
+      result.Converged = true;
+      return result;
+    }
+    const Eigen::VectorXd q = apply(d);
+    const double alpha = rz / d.dot(q);
+    x += alpha * d;
+    r -= alpha * q;
+    z = precondition(r);
+    const double rzNext = r.dot(z);
+    d = z + (rzNext / rz) * d;
+    rz = rzNext;
+  }
+  result.RelativeResidual = r.norm() / bNorm;
+  result.Converged = result.RelativeResidual < tolerance;
+  return result;
+}
+
+// Right-preconditioned BiCGSTAB for the non-symmetric (Oseen) Schur complement.
+template <class Operator, class Preconditioner, class Monitor>
+KrylovResult PreconditionedBiCGStab(const Operator& apply, const Preconditioner& precondition,
+  const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations, const Monitor& monitor)
+{
+  KrylovResult result;
+  const double bNorm = b.norm();
+  if (bNorm == 0)
+  {
+    x.setZero();
+    result.Converged = true;
+    return result;
+  }
+  Eigen::VectorXd r = b - apply(x);
+  const Eigen::VectorXd rHat = r;
+  double rho = 1, alpha = 1, omega = 1;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(b.size());
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(b.size());
+  for (result.Iterations = 0; result.Iterations < maxIterations; ++result.Iterations)
+  {
+    result.RelativeResidual = r.norm() / bNorm;
+    monitor(result.Iterations, result.RelativeResidual);
+    if (!std::isfinite(result.RelativeResidual))
+    {
+      return result;
+    }
+    if (result.RelativeResidual < tolerance)
+    {
+      result.Converged = true;
+      return result;
+    }
+    const double rhoNext = rHat.dot(r);
+    if (rhoNext == 0)
+    {
+      return result; // breakdown
+    }
+    const double beta = (rhoNext / rho) * (alpha / omega);
+    rho = rhoNext;
+    p = r + beta * (p - omega * v);
+    const Eigen::VectorXd pHat = precondition(p);
+    v = apply(pHat);
+    alpha = rho / rHat.dot(v);
+    const Eigen::VectorXd s = r - alpha * v;
+    const Eigen::VectorXd sHat = precondition(s);
+    const Eigen::VectorXd t = apply(sHat);
+    const double tt = t.dot(t);
+    omega = tt > 0 ? t.dot(s) / tt : 0;
+    x += alpha * pHat + omega * sHat;
+    r = s - omega * t;
+    if (omega == 0)
+    {
+      return result;
+    }
+  }
+  result.RelativeResidual = r.norm() / bNorm;
+  result.Converged = result.RelativeResidual < tolerance;
+  return result;
+}
+
+} // namespace fc

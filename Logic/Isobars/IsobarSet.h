@@ -1,0 +1,42 @@
+#pragma once
+// Isobaric surfaces of a pressure field on a tetrahedral mesh, split into
+// connected pieces: the output of marching tetrahedra and the input of the
+// centerline tree. One piece is one cross-section of one vessel branch.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace fc {
+
+struct IsobarPiece {
+  int Level = 0;                       // index into IsobarSet::Levels
+  double Pressure = 0;                 // the level's pressure
+  Eigen::Vector3d AreaCentroid = Eigen::Vector3d::Zero();       // area-weighted centroid (default center)
+  Eigen::Vector3d MeanTriangleCenter = Eigen::Vector3d::Zero(); // paper eq. 8: plain mean of triangle centers
+  double Area = 0;
+  double EquivalentRadius = 0;         // sqrt(Area / pi)
+  Eigen::Vector3d Normal = Eigen::Vector3d::Zero(); // area-weighted unit normal, downstream (along -grad p)
+  bool Closed = false;                 // no boundary edge: a bubble around a local extremum, not a cross-section
+  int FirstTriangle = 0;               // triangles [FirstTriangle, FirstTriangle + NumberOfTriangles) of IsobarSet
+  int NumberOfTriangles = 0;
+};
+
+// Which point of a piece stands for it in the tree.
+enum class IsobarCenter { AreaCentroid, MeanTriangleCenter };
+
+struct IsobarSet {
+  std::vector<double> Levels;                 // ascending pressures
+  std::vector<Eigen::Vector3d> Points;        // triangle vertices (on mesh edges)
+  std::vector<std::array<int, 3>> Triangles;  // grouped by piece, normals downstream
+  std::vector<int> TrianglePiece;             // piece index of each triangle
+  std::vector<int> TriangleTetrahedron;       // mesh tetrahedron each triangle was cut from
+  std::vector<IsobarPiece> Pieces;            // sorted by level, then by first mesh tet
+
+  const Eigen::Vector3d& Center(int piece, IsobarCenter center) const
+  {
+    return center == IsobarCenter::AreaCentroid ? this->Pieces[piece].AreaCentroid
+                                                : this->Pieces[piece].MeanTriangleCenter;
+  }
+};
+
+} // namespace fc

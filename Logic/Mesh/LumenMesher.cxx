@@ -1,0 +1,366 @@
+#include "LumenMesher.h"
+
+#include "Errors.h"
+#include "LocalRadius.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unordered_map>
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkMath.h>
+#include <vtkPolyData.h>
+
+#include <tetgen.h>
+
+namespace fc {
+
+namespace {
+// TetGen -m splits a tetrahedron while its circumcenter lies outside the
+// vertices' size balls, which leaves edges up to about twice the metric.
+constexpr double MetricPerEdgeLength = 0.5;
+
+std::string TetGenErrorMeaning(int code)
+{
+  switch (code)
+  {
+    case 1: return "out of memory";
+    case 2: return "internal error in TetGen";
+    case 3: return "input surface self-intersects";
+    case 4: return "input surface has a feature too small for the mesh size (very short edge or nearly touching parts)";
+    case 5: return "input surface has two facets too close to each other (nearly self-intersecting)";
+    case 10: return "input surface is invalid (degenerate or duplicated triangles)";
+    default: return "unknown TetGen error";
+  }
+}
+
+// Runs TetGen, turning its thrown int into a ComputeError.
+void RunTetGen(const std::string& switches, tetgenio& in, tetgenio& out)
+{
+  std::vector<char> buffer(switches.begin(), switches.end());
+  buffer.push_back('\0');
+  try
+  {
+    tetrahedralize(buffer.data(), &in, &out);
+  }
+  catch (int code)
+  {
+    throw ComputeError("Tetrahedral meshing failed (TetGen error " + std::to_string(code) + "): " +
+      TetGenErrorMeaning(code) + ". Check the surface for self-intersections and very small triangles.");
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw ComputeError("Tetrahedral meshing failed: out of memory (the mesh is too fine; lower CellsAcrossDiameter)");
+  }
+}
+
+struct FaceKey {
+  int A, B, C;
+  bool operator==(const FaceKey& o) const { return A == o.A && B == o.B && C == o.C; }
+};
+struct FaceKeyHash {
+  size_t operator()(const FaceKey& k) const
+  {
+    return (static_cast<size_t>(k.A) * 73856093u) ^ (static_cast<size_t>(k.B) * 19349663u) ^
+      (static_cast<size_t>(k.C) * 83492791u);
+  }
+};
+FaceKey SortedKey(int a, int b, int c)
+{
+  int v[3] = {a, b, c};
+  std::sort(v, v + 3);
+  return {v[0], v[1], v[2]};
+}
+
+// Copies points and tetrahedra, swapping two corners of negative tetrahedra.
+void CopyTetrahedra(const tetgenio& out, TetMesh& mesh)
+{
+  mesh.Points.resize(out.numberofpoints);
+  for (int i = 0; i < out.numberofpoints; ++i)
+  {
+    mesh.Points[i] = Eigen::Vector3d(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
+  }
+  mesh.Tetrahedra.resize(out.numberoftetrahedra);
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    const int* corners = out.tetrahedronlist + t * out.numberofcorners;
+    std::array<int, 4> tet = {corners[0], corners[1], corners[2], corners[3]};
+    const Eigen::Vector3d& a = mesh.Points[tet[0]];
+    const double volume = (mesh.Points[tet[1]] - a).dot((mesh.Points[tet[2]] - a).cross(mesh.Points[tet[3]] - a));
+    if (volume < 0)
+    {
+      std::swap(tet[2], tet[3]);
+    }
+    mesh.Tetrahedra[t] = tet;
+  }
+}
+
+// Orients each boundary face so that its normal points away from the
+// tetrahedron it bounds. Returns the number of faces without a tetrahedron.
+int OrientFacesOutward(TetMesh& mesh)
+{
+  std::unordered_map<FaceKey, int, FaceKeyHash> faceIndex;
+  faceIndex.reserve(mesh.Faces.size() * 2);
+  for (size_t f = 0; f < mesh.Faces.size(); ++f)
+  {
+    const auto& face = mesh.Faces[f];
+    faceIndex[SortedKey(face[0], face[1], face[2])] = static_cast<int>(f);
+  }
+  std::vector<char> found(mesh.Faces.size(), 0);
+  static const int faceCorners[4][4] = {{1, 2, 3, 0}, {0, 2, 3, 1}, {0, 1, 3, 2}, {0, 1, 2, 3}};
+  for (const auto& tet : mesh.Tetrahedra)
+  {
+    for (const auto& fc : faceCorners)
+    {
+      auto it = faceIndex.find(SortedKey(tet[fc[0]], tet[fc[1]], tet[fc[2]]));
+      if (it == faceIndex.end())
+      {
+        continue;
+      }
+      auto& face = mesh.Faces[it->second];
+      const Eigen::Vector3d& a = mesh.Points[face[0]];
+      const Eigen::Vector3d n = (mesh.Points[face[1]] - a).cross(mesh.Points[face[2]] - a);
+      if (n.dot(mesh.Points[tet[fc[3]]] - a) > 0)
+      {
+        std::swap(face[1], face[2]);
+      }
+      found[it->second] = 1;
+    }
+  }
+  return static_cast<int>(std::count(found.begin(), found.end(), 0));
+}
+
+} // namespace
+
+TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters, const Progress& progress)
+{
+  vtkPolyData* surface = capped.Surface;
+  if (!surface || surface->GetNumberOfPolys() == 0 || surface->GetNumberOfPoints() < 4)
+  {
+    throw InputError("MeshLumen: the capped surface has no triangles");
+  }
+  if (surface->GetNumberOfCells() != surface->GetNumberOfPolys())
+  {
+    throw InputError("MeshLumen: the capped surface must hold triangles only (it has lines, vertices or strips)");
+  }
+  vtkDataArray* tags = surface->GetCellData()->GetArray(BoundaryIdArrayName);
+  if (!tags)
+  {
+    throw InputError(std::string("MeshLumen: the capped surface has no \"") + BoundaryIdArrayName + "\" cell array");
+  }
+  if (!(parameters.CellsAcrossDiameter >= 1) || !(parameters.RadiusEdgeRatio > 1.0) ||
+    !(parameters.WallRefinement >= 1) || parameters.MaxEdgeLength < 0 ||
+    !(parameters.MinimumCellsAcrossDiameter >= 1))
+  {
+    throw InputError("MeshLumen: invalid mesh parameters (CellsAcrossDiameter >= 1, RadiusEdgeRatio > 1, "
+                     "WallRefinement >= 1, MaxEdgeLength >= 0, MinimumCellsAcrossDiameter >= 1)");
+  }
+  progress.Report("Meshing lumen", 0.0);
+
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  const vtkIdType numberOfCells = surface->GetNumberOfCells();
+  std::vector<int> boundaryIds(numberOfCells);
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    boundaryIds[c] = static_cast<int>(tags->GetTuple1(c));
+    if (boundaryIds[c] < 0)
+    {
+      throw InputError("MeshLumen: BoundaryId of triangle " + std::to_string(c) + " is negative");
+    }
+  }
+
+  // Size field: wall edge length from the local diameter.
+  const std::vector<double> localRadius = EstimateLocalRadius(surface, boundaryIds, capped.Boundaries);
+  std::vector<double> wallSize(numberOfPoints);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    wallSize[v] = 2 * localRadius[v] / parameters.CellsAcrossDiameter;
+    if (parameters.MaxEdgeLength > 0)
+    {
+      wallSize[v] = std::min(wallSize[v], parameters.MaxEdgeLength);
+    }
+  }
+  progress.Check();
+
+  // Keep the surface as given (-Y) when it already resolves the vessel: almost
+  // every edge within 1.5 x the minimum size. A few long slivers of an input
+  // surface must not force refining all of it; they stay as they are.
+  const double minimumFactor = parameters.CellsAcrossDiameter / std::max(1.0, parameters.MinimumCellsAcrossDiameter);
+  vtkIdType longEdges = 0, edges = 0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    if (npts != 3)
+    {
+      throw InputError("MeshLumen: cell " + std::to_string(c) + " of the capped surface is not a triangle");
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      double a[3], b[3];
+      surface->GetPoint(pts[i], a);
+      surface->GetPoint(pts[(i + 1) % 3], b);
+      const double length = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      const double minimumSize = minimumFactor * 0.5 * (wallSize[pts[i]] + wallSize[pts[(i + 1) % 3]]);
+      longEdges += length > 1.5 * minimumSize ? 1 : 0;
+      ++edges;
+    }
+  }
+  const bool keepSurface = longEdges <= edges / 100;
+
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(numberOfPoints);
+  in.pointlist = new REAL[3 * numberOfPoints];
+  in.numberofpointmtrs = 1;
+  in.pointmtrlist = new REAL[numberOfPoints];
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    surface->GetPoint(v, in.pointlist + 3 * v);
+    // With a kept surface the wall triangles already fix the size there; the
+    // metric lets cells grow toward the axis. Otherwise the metric must also
+    // drive the refinement of the boundary itself.
+    in.pointmtrlist[v] = MetricPerEdgeLength * (keepSurface ? parameters.WallRefinement * wallSize[v] : wallSize[v]);
+  }
+  in.numberoffacets = static_cast<int>(numberOfCells);
+  in.facetlist = new tetgenio::facet[numberOfCells];
+  in.facetmarkerlist = new int[numberOfCells];
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    tetgenio::facet& facet = in.facetlist[c];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      facet.polygonlist[0].vertexlist[i] = static_cast<int>(pts[i]);
+    }
+    // TetGen reads marker 0 as "none": shift the ids by one.
+    in.facetmarkerlist[c] = boundaryIds[c] + 1;
+  }
+
+  if (parameters.CheckSelfIntersections)
+  {
+    // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
+    // intersecting PLC, so look for intersections first with -d.
+    tetgenio intersections;
+    RunTetGen("pdzQ", in, intersections);
+    if (intersections.numberoftrifaces > 0)
+    {
+      const int* face = intersections.trifacelist;
+      const double* p = (face[0] < intersections.numberofpoints ? intersections.pointlist : in.pointlist) + 3 * face[0];
+      throw ComputeError("Tetrahedral meshing failed: " + TetGenErrorMeaning(3) + " (" +
+        std::to_string(intersections.numberoftrifaces) + " intersecting triangles, one near " + FormatPoint(p) +
+        "). Repair the surface or move the cut planes away from the defect.");
+    }
+    progress.Check();
+  }
+
+  std::ostringstream switches;
+  switches << "pzQm" << (keepSurface ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
+  if (parameters.MinDihedralAngle > 0)
+  {
+    switches << "/" << parameters.MinDihedralAngle;
+  }
+  progress.Report("Meshing lumen", 0.1, "TetGen -" + switches.str());
+  RunTetGen(switches.str(), in, out);
+  progress.Check();
+
+  TetMesh mesh;
+  CopyTetrahedra(out, mesh);
+  if (mesh.Tetrahedra.empty())
+  {
+    throw ComputeError("Tetrahedral meshing produced no tetrahedra: the capped surface encloses no volume");
+  }
+  mesh.Faces.resize(out.numberoftrifaces);
+  mesh.FaceBoundaryIds.resize(out.numberoftrifaces);
+  for (int f = 0; f < out.numberoftrifaces; ++f)
+  {
+    mesh.Faces[f] = {out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2]};
+    const int marker = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
+    if (marker <= 0)
+    {
+      const Eigen::Vector3d& p = mesh.Points[mesh.Faces[f][0]];
+      throw ComputeError("Tetrahedral meshing left a boundary face without a boundary tag near " + FormatPoint(p.data()));
+    }
+    mesh.FaceBoundaryIds[f] = marker - 1;
+  }
+  if (mesh.Faces.empty())
+  {
+    throw ComputeError("Tetrahedral meshing produced no boundary faces");
+  }
+  if (OrientFacesOutward(mesh) > 0)
+  {
+    throw ComputeError("Tetrahedral meshing returned boundary faces that bound no tetrahedron");
+  }
+  mesh.Boundaries = capped.Boundaries;
+  progress.Report("Meshing lumen", 1.0, std::to_string(mesh.NumberOfTetrahedra()) + " tetrahedra");
+  return mesh;
+}
+
+TetMesh DelaunayTetrahedralize(const std::vector<Eigen::Vector3d>& points)
+{
+  if (points.size() < 4)
+  {
+    throw InputError("DelaunayTetrahedralize: at least 4 points are needed (got " + std::to_string(points.size()) + ")");
+  }
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(points.size());
+  in.pointlist = new REAL[3 * points.size()];
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      in.pointlist[3 * i + k] = points[i][k];
+    }
+  }
+  RunTetGen("zQ", in, out);
+  TetMesh mesh;
+  CopyTetrahedra(out, mesh);
+  if (mesh.Tetrahedra.empty())
+  {
+    throw ComputeError("Delaunay tetrahedralization produced no tetrahedra: the points are coplanar");
+  }
+  // Convex hull: faces used by exactly one tetrahedron.
+  std::unordered_map<FaceKey, std::array<int, 4>, FaceKeyHash> faceUse;
+  faceUse.reserve(mesh.Tetrahedra.size() * 4);
+  static const int faceCorners[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (const auto& tet : mesh.Tetrahedra)
+  {
+    for (const auto& fc : faceCorners)
+    {
+      auto& use = faceUse[SortedKey(tet[fc[0]], tet[fc[1]], tet[fc[2]])];
+      if (use[3] == 0)
+      {
+        use = {tet[fc[0]], tet[fc[1]], tet[fc[2]], 1};
+      }
+      else
+      {
+        ++use[3];
+      }
+    }
+  }
+  for (const auto& entry : faceUse)
+  {
+    if (entry.second[3] == 1)
+    {
+      mesh.Faces.push_back({entry.second[0], entry.second[1], entry.second[2]});
+      mesh.FaceBoundaryIds.push_back(WallId);
+    }
+  }
+  OrientFacesOutward(mesh);
+  return mesh;
+}
+
+} // namespace fc

@@ -1,0 +1,29 @@
+#pragma once
+// How fine the lumen mesh is. Sizes follow the local vessel radius so a thin
+// branch gets as many cells across as the trunk.
+
+namespace fc {
+
+struct MeshParameters {
+  // Edge length at the wall = local diameter / CellsAcrossDiameter.
+  double CellsAcrossDiameter = 10;
+  // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
+  // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
+  // otherwise TetGen refines it to the CellsAcrossDiameter size.
+  double MinimumCellsAcrossDiameter = 6;
+  // TetGen -q radius-edge ratio bound (> 1.1; smaller is better shaped, more cells).
+  double RadiusEdgeRatio = 1.5;
+  // TetGen -q minimum dihedral angle in degrees; 0 keeps TetGen's default.
+  double MinDihedralAngle = 0;
+  // Upper bound on edge lengths in mm; 0 derives sizes from the local radius only.
+  double MaxEdgeLength = 0;
+  // Edge length toward the axis / edge length at the wall (>= 1): the mesh is
+  // finer at the wall, where the velocity gradient is largest.
+  double WallRefinement = 1.25;
+  // Look for self-intersections before meshing (TetGen -d). TetGen 1.5 as
+  // packaged crashes on a self-intersecting surface instead of reporting it;
+  // switch off only for surfaces known to be clean (phantoms), to save time.
+  bool CheckSelfIntersections = true;
+};
+
+} // namespace fc

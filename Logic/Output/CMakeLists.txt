@@ -1,0 +1,15 @@
+add_library(FlowCenterlineOutput STATIC
+  Json.cxx
+  TextFile.cxx
+  CenterlinePolyData.cxx
+  Markups.cxx
+  TreeJson.cxx
+  MeasurementsCsv.cxx
+  Summary.cxx
+  CenterlineOutputs.cxx
+)
+target_include_directories(FlowCenterlineOutput PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(FlowCenterlineOutput
+  PUBLIC FlowCenterlineCore FlowCenterlineMeasurements VTK::CommonCore VTK::CommonDataModel
+  PRIVATE VTK::IOXML)
+set_target_properties(FlowCenterlineOutput PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,273 @@
+#include "CenterlinePolyData.h"
+#include "AtomicFile.h"
+#include "Errors.h"
+#include "PathProfile.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace fc {
+
+namespace {
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+// One named point attribute, filled polyline by polyline.
+struct PointAttribute {
+  const char* Name;
+  const char* Alias; // VMTK's name for the same values, or nullptr
+  bool Present = false;
+  vtkSmartPointer<vtkDoubleArray> Values = vtkSmartPointer<vtkDoubleArray>::New();
+
+  void Append(const std::vector<double>& values, size_t first, size_t count)
+  {
+    const bool available = count > 0 && values.size() == first + count;
+    this->Present = this->Present || available;
+    for (size_t i = first; i < first + count; ++i)
+    {
+      this->Values->InsertNextValue(available ? values[i] : NaN);
+    }
+  }
+
+  void AddTo(vtkPointData* pointData)
+  {
+    if (!this->Present)
+    {
+      return;
+    }
+    this->Values->SetName(this->Name);
+    pointData->AddArray(this->Values);
+    if (this->Alias)
+    {
+      vtkNew<vtkDoubleArray> alias;
+      alias->DeepCopy(this->Values);
+      alias->SetName(this->Alias);
+      pointData->AddArray(alias);
+    }
+  }
+};
+
+vtkIdType AppendPolyline(vtkPoints* points, vtkCellArray* lines, const std::vector<Eigen::Vector3d>& polyline)
+{
+  const vtkIdType first = points->GetNumberOfPoints();
+  lines->InsertNextCell(static_cast<vtkIdType>(polyline.size()));
+  for (size_t i = 0; i < polyline.size(); ++i)
+  {
+    points->InsertNextPoint(polyline[i].data());
+    lines->InsertCellPoint(first + static_cast<vtkIdType>(i));
+  }
+  return first;
+}
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  return array;
+}
+
+// Collects VTK error messages instead of letting VTK print them, keeping
+// only what went wrong (not VTK's source file and line).
+struct ErrorCollector {
+  std::string Messages;
+  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorCollector*>(clientData);
+    if (!callData)
+    {
+      return;
+    }
+    std::istringstream lines(static_cast<const char*>(callData));
+    std::string line;
+    while (std::getline(lines, line))
+    {
+      if (line.empty() || line.rfind("ERROR: In ", 0) == 0)
+      {
+        continue;
+      }
+      const size_t prefix = line.find("): ");
+      if (line.rfind("vtk", 0) == 0 && prefix != std::string::npos)
+      {
+        line = line.substr(prefix + 3);
+      }
+      self->Messages += (self->Messages.empty() ? "" : "; ") + line;
+    }
+  }
+};
+
+// The folder of path must exist and be writable; say so plainly if not.
+void CheckFolderWritable(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? std::string(".") : path.substr(0, std::max<size_t>(slash, 1));
+  struct stat info;
+  if (stat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
+  {
+    throw InputError(path + ": cannot be written: the folder " + folder + " does not exist");
+  }
+  if (access(folder.c_str(), W_OK) != 0)
+  {
+    throw InputError(path + ": cannot be written: the folder " + folder + " is not writable");
+  }
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> BuildCenterlinePolyData(const CenterlineResult& result)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  PointAttribute radius{ "Radius", "MaximumInscribedSphereRadius" };
+  PointAttribute equivalentRadius{ "EquivalentRadius", nullptr };
+  PointAttribute pressure{ "Pressure", nullptr };
+  PointAttribute abscissa{ "Abscissa", "Abscissas" };
+  vtkSmartPointer<vtkIntArray> branchIds = IntArray("BranchId");
+  vtkSmartPointer<vtkIntArray> parentIds = IntArray("ParentBranchId");
+  vtkSmartPointer<vtkIntArray> endIds = IntArray("EndBoundaryId");
+  for (size_t id = 0; id < result.Branches.size(); ++id)
+  {
+    const CenterlineBranch& branch = result.Branches[id];
+    const size_t n = branch.Points.size();
+    if (n == 0)
+    {
+      continue;
+    }
+    AppendPolyline(points, lines, branch.Points);
+    radius.Append(branch.Radius, 0, n);
+    equivalentRadius.Append(branch.EquivalentRadius, 0, n);
+    pressure.Append(branch.Pressure, 0, n);
+    abscissa.Append(branch.Abscissa, 0, n);
+    branchIds->InsertNextValue(static_cast<int>(id));
+    parentIds->InsertNextValue(branch.ParentId);
+    endIds->InsertNextValue(branch.EndBoundaryId);
+  }
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetLines(lines);
+  for (PointAttribute* attribute : { &radius, &equivalentRadius, &pressure, &abscissa })
+  {
+    attribute->AddTo(polyData->GetPointData());
+  }
+  if (radius.Present)
+  {
+    polyData->GetPointData()->SetActiveScalars("Radius");
+  }
+  polyData->GetCellData()->AddArray(branchIds);
+  polyData->GetCellData()->AddArray(parentIds);
+  polyData->GetCellData()->AddArray(endIds);
+  return polyData;
+}
+
+vtkSmartPointer<vtkPolyData> BuildPathsPolyData(const CenterlineResult& result)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  PointAttribute radius{ "Radius", "MaximumInscribedSphereRadius" };
+  PointAttribute equivalentRadius{ "EquivalentRadius", nullptr };
+  PointAttribute pressure{ "Pressure", nullptr };
+  PointAttribute abscissa{ "Abscissa", "Abscissas" };
+  vtkSmartPointer<vtkIntArray> pointBranchIds = IntArray("BranchId");
+  vtkSmartPointer<vtkIntArray> outletIds = IntArray("OutletId");
+  vtkNew<vtkStringArray> outletNames;
+  outletNames->SetName("OutletName");
+  vtkNew<vtkDoubleArray> pathLengths;
+  pathLengths->SetName("PathLength");
+  for (const PathProfile& path : BuildPathProfiles(result))
+  {
+    const size_t n = path.Points.size();
+    if (n == 0)
+    {
+      continue;
+    }
+    AppendPolyline(points, lines, path.Points);
+    radius.Append(path.Radius, 0, n);
+    equivalentRadius.Append(path.EquivalentRadius, 0, n);
+    pressure.Append(path.Pressure, 0, n);
+    abscissa.Append(path.Abscissa, 0, n);
+    for (int id : path.PointBranchIds)
+    {
+      pointBranchIds->InsertNextValue(id);
+    }
+    outletIds->InsertNextValue(path.OutletId);
+    outletNames->InsertNextValue(path.OutletName);
+    pathLengths->InsertNextValue(path.Length());
+  }
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetLines(lines);
+  for (PointAttribute* attribute : { &radius, &equivalentRadius, &pressure, &abscissa })
+  {
+    attribute->AddTo(polyData->GetPointData());
+  }
+  if (radius.Present)
+  {
+    polyData->GetPointData()->SetActiveScalars("Radius");
+  }
+  polyData->GetPointData()->AddArray(pointBranchIds);
+  polyData->GetCellData()->AddArray(outletIds);
+  polyData->GetCellData()->AddArray(outletNames);
+  polyData->GetCellData()->AddArray(pathLengths);
+  vtkNew<vtkStringArray> fieldNames;
+  fieldNames->DeepCopy(outletNames);
+  fieldNames->SetName("OutletNames");
+  polyData->GetFieldData()->AddArray(fieldNames);
+  return polyData;
+}
+
+void WritePolyDataFile(vtkPolyData* polyData, const std::string& path)
+{
+  if (!polyData)
+  {
+    throw ComputeError(path + ": nothing to write (no polydata)");
+  }
+  CheckFolderWritable(path);
+  AtomicFile file(path);
+  ErrorCollector errors;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback(&ErrorCollector::Callback);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->AddObserver(vtkCommand::ErrorEvent, onError);
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
+  writer->SetInputData(polyData);
+  writer->SetFileName(file.TemporaryPath().c_str());
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff(); // raw binary, not base64
+  writer->SetCompressorTypeToZLib();
+  writer->SetHeaderTypeToUInt64();
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+  {
+    throw InputError(path + ": could not be written" +
+      (errors.Messages.empty() ? std::string(" (disk full?)") : ": " + errors.Messages));
+  }
+  file.Commit();
+}
+
+void WriteCenterlinePolyData(const CenterlineResult& result, const std::string& path)
+{
+  WritePolyDataFile(BuildCenterlinePolyData(result), path);
+}
+
+void WritePathsPolyData(const CenterlineResult& result, const std::string& path)
+{
+  WritePolyDataFile(BuildPathsPolyData(result), path);
+}
+
+} // namespace fc

@@ -1,0 +1,165 @@
+#include "CenterlineExtraction.h"
+
+#include "ArcLengthLevels.h"
+#include "Errors.h"
+#include "IsobarLevels.h"
+#include "MarchingTetrahedra.h"
+#include "PressureSampleTetrahedralization.h"
+#include "TreeBuilding.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cmath>
+#include <string>
+
+namespace fc {
+
+void ValidateCenterlineParameters(const CenterlineParameters& p)
+{
+  if (p.NumberOfLevels != 0 && (p.NumberOfLevels < 2 || p.NumberOfLevels > 100000))
+  {
+    throw InputError("centerline: the number of pressure levels must be 0 (automatic) or in [2, 100000], got " +
+      std::to_string(p.NumberOfLevels));
+  }
+  if (!(std::isfinite(p.ArcLengthStepFactor) && p.ArcLengthStepFactor > 0 && p.ArcLengthStepFactor <= 10))
+  {
+    throw InputError("centerline: the arc-length step factor must be in (0, 10] radii, got " +
+      std::to_string(p.ArcLengthStepFactor));
+  }
+  if (!(p.MinimumTetrahedronQuality >= 0 && p.MinimumTetrahedronQuality < 1))
+  {
+    throw InputError("centerline: the minimum tetrahedron quality q' must be in [0, 1), got " +
+      std::to_string(p.MinimumTetrahedronQuality));
+  }
+  ValidateTreeParameters(p.Tree);
+  SampleCatmullRom({ Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones() }, p.Spline); // throws on bad sampling
+}
+
+CenterlineResult TreeToCenterline(const CenterlineTree& tree, const BoundaryList& boundaries,
+  const SplineParameters& parameters)
+{
+  CenterlineResult result;
+  result.Boundaries = boundaries;
+  const std::vector<TreeBranch> branches = SplitIntoBranches(tree);
+  for (size_t b = 0; b < branches.size(); ++b)
+  {
+    const TreeBranch& branch = branches[b];
+    // Coincident consecutive nodes carry nothing and break the knot spacing.
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> pressure, radius;
+    for (int n : branch.Nodes)
+    {
+      const CenterlineTreeNode& node = tree.Nodes[n];
+      if (!points.empty() && (node.Position - points.back()).norm() <= 1e-9 * (1 + node.Position.norm()))
+      {
+        continue;
+      }
+      points.push_back(node.Position);
+      pressure.push_back(node.Pressure);
+      radius.push_back(node.Radius);
+    }
+    CenterlineBranch out;
+    out.Id = static_cast<int>(b);
+    out.ParentId = branch.Parent;
+    out.ChildIds = branch.Children;
+    out.EndBoundaryId = branch.EndBoundaryId >= FirstOutletId ? branch.EndBoundaryId : -1;
+    double abscissa = branch.Parent >= 0 && !result.Branches[branch.Parent].Abscissa.empty()
+      ? result.Branches[branch.Parent].Abscissa.back() : 0.0;
+    for (const SplineSample& sample : SampleCatmullRom(points, parameters))
+    {
+      const int i = sample.Segment;
+      const int j = std::min(i + 1, static_cast<int>(points.size()) - 1);
+      if (!out.Points.empty())
+      {
+        abscissa += (sample.Point - out.Points.back()).norm();
+      }
+      out.Points.push_back(sample.Point);
+      out.Pressure.push_back(pressure[i] + sample.T * (pressure[j] - pressure[i]));
+      out.EquivalentRadius.push_back(radius[i] + sample.T * (radius[j] - radius[i]));
+      out.Abscissa.push_back(abscissa);
+    }
+    result.Branches.push_back(std::move(out));
+  }
+  return result;
+}
+
+namespace {
+
+CenterlineTree TreeForLevels(const TetMesh& mesh, const std::vector<double>& pressure, const std::vector<double>& levels,
+  const std::vector<double>& highest, const std::vector<double>& mean, const CenterlineParameters& parameters,
+  const Progress& progress)
+{
+  const IsobarSet isobars = ExtractIsobars(mesh, pressure, levels, progress);
+  return BuildCenterlineTree(isobars, mesh.Boundaries, highest, mean, parameters.Tree, &mesh, &pressure);
+}
+
+} // namespace
+
+CenterlineResult ExtractCenterline(const TetMesh& lumen, const std::vector<double>& pressure,
+  const CenterlineParameters& parameters, const Progress& progress)
+{
+  ValidateCenterlineParameters(parameters);
+  if (static_cast<int>(pressure.size()) != lumen.NumberOfPoints())
+  {
+    throw InputError("centerline: the pressure array has " + std::to_string(pressure.size()) +
+      " values but the mesh has " + std::to_string(lumen.NumberOfPoints()) + " points");
+  }
+  if (lumen.NumberOfTetrahedra() == 0)
+  {
+    throw InputError("centerline: the lumen mesh has no tetrahedra");
+  }
+  progress.Report("Extracting isobars", 0.0);
+  TetMesh retetrahedralized;
+  if (parameters.RetetrahedralizeSamples)
+  {
+    retetrahedralized = RetetrahedralizePressureSamples(lumen, parameters.MinimumTetrahedronQuality, progress);
+    retetrahedralized.Faces = lumen.Faces;
+    retetrahedralized.FaceBoundaryIds = lumen.FaceBoundaryIds;
+  }
+  const TetMesh& mesh = parameters.RetetrahedralizeSamples ? retetrahedralized : lumen;
+
+  std::vector<double> highest, mean;
+  BoundaryPressures(lumen, pressure, highest, mean);
+  // Levels span the inlet's mean pressure down to the lowest outlet mean, not
+  // the extremes of the field: a plug inflow meeting the no-slip wall makes the
+  // pressure singular on the inlet rim, and levels placed in that spike would
+  // cut small rings around the rim instead of cross-sections (the paper too
+  // drops Pmax and Pmin "due to too little data").
+  const auto range = std::minmax_element(pressure.begin(), pressure.end());
+  double pmin = *range.first, pmax = *range.second;
+  if (!mean.empty() && std::isfinite(mean[0]))
+  {
+    pmax = std::min(pmax, mean[0]);
+    double lowestOutlet = std::numeric_limits<double>::infinity();
+    for (size_t k = 1; k < mean.size(); ++k)
+    {
+      if (std::isfinite(mean[k]))
+      {
+        lowestOutlet = std::min(lowestOutlet, mean[k]);
+      }
+    }
+    if (std::isfinite(lowestOutlet) && lowestOutlet < pmax)
+    {
+      pmin = std::max(pmin, lowestOutlet);
+    }
+  }
+
+  const int n = parameters.NumberOfLevels > 0 ? parameters.NumberOfLevels : DefaultNumberOfLevels(lumen);
+  CenterlineTree tree = TreeForLevels(mesh, pressure, UniformPressureLevels(pmin, pmax, n), highest, mean, parameters, progress);
+  if (parameters.Placement == LevelPlacement::ArcLength)
+  {
+    progress.Report("Extracting isobars", 0.5, "arc-length levels");
+    const std::vector<double> levels = ArcLengthPressureLevels(tree, parameters.ArcLengthStepFactor, pmin, pmax);
+    if (levels.size() >= 2)
+    {
+      tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress);
+    }
+  }
+  progress.Report("Fitting splines", 0.9);
+  CenterlineResult result = TreeToCenterline(tree, lumen.Boundaries, parameters.Spline);
+  progress.Report("Fitting splines", 1.0);
+  return result;
+}
+
+} // namespace fc

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs what the standalone build needs on Debian 12, from Debian's packages.
+# Runs apt-get as root (or through sudo when not root).
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build
+  libvtk9-dev libinsighttoolkit5-dev libtet1.5-dev libeigen3-dev
+)
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

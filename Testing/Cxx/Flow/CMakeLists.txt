@@ -1,0 +1,10 @@
+flowcenterline_add_test(FlowPoiseuilleTest SOURCES FlowPoiseuilleTest.cxx
+  LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
+flowcenterline_add_test(FlowSolverErrorTest SOURCES FlowSolverErrorTest.cxx
+  LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
+flowcenterline_add_test(FlowBifurcationTest SOURCES FlowBifurcationTest.cxx
+  LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
+if(TARGET FlowCenterlineBoundaries AND TARGET FlowCenterlineSurface)
+  flowcenterline_add_test(FlowAortaTest SOURCES FlowAortaTest.cxx
+    LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlineBoundaries FlowCenterlineSurface)
+endif()

@@ -1,0 +1,2 @@
+flowcenterline_add_test(TestMarchingTetrahedra SOURCES TestMarchingTetrahedra.cxx LIBRARIES FlowCenterlineIsobars)
+flowcenterline_add_test(TestTetrahedronQuality SOURCES TestTetrahedronQuality.cxx LIBRARIES FlowCenterlineIsobars)

@@ -1,0 +1,139 @@
+// Marching tetrahedra: single-tetrahedron cases, levels exactly at sample
+// values, planar cross-sections of a tube, pieces, closed bubbles, VTK output.
+#include "IsobarLevels.h"
+#include "IsobarPolyData.h"
+#include "MarchingTetrahedra.h"
+#include "TestingMacros.h"
+#include "Errors.h"
+#include "Isobars/SyntheticVesselMesh.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+
+#include <map>
+
+namespace {
+
+fc::TetMesh UnitTetrahedron()
+{
+  fc::TetMesh mesh;
+  mesh.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  mesh.Tetrahedra = { { 0, 1, 2, 3 } };
+  return mesh;
+}
+
+// Every isobar edge is used by one or two triangles of its piece.
+bool IsManifold(const fc::IsobarSet& isobars)
+{
+  std::map<std::pair<int, int>, int> use;
+  for (const auto& t : isobars.Triangles)
+    for (int k = 0; k < 3; ++k)
+      ++use[{ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) }];
+  for (const auto& entry : use)
+    if (entry.second > 2) return false;
+  return true;
+}
+
+} // namespace
+
+int TestMarchingTetrahedra(int, char*[])
+{
+  // Eq. 7.
+  const std::vector<double> levels = fc::UniformPressureLevels(0, 10, 4);
+  FC_CHECK(levels.size() == 4);
+  FC_CHECK_NEAR(levels[0], 2, 1e-12);
+  FC_CHECK_NEAR(levels[3], 8, 1e-12);
+  FC_CHECK_THROWS(fc::UniformPressureLevels(0, 10, 1), fc::InputError);
+  FC_CHECK_THROWS(fc::UniformPressureLevels(3, 3, 5), fc::InputError);
+
+  // One corner above: one triangle; two above: a quad (two triangles).
+  fc::TetMesh tet = UnitTetrahedron();
+  {
+    const fc::IsobarSet one = fc::ExtractIsobars(tet, { 1, 0, 0, 0 }, { 0.5 });
+    FC_CHECK(one.Triangles.size() == 1 && one.Pieces.size() == 1);
+    FC_CHECK_NEAR(one.Pieces[0].Area, std::sqrt(3.0) / 8, 1e-12);
+    // downstream = towards the low-pressure corners, away from corner 0
+    FC_CHECK(one.Pieces[0].Normal.dot(Eigen::Vector3d(1, 1, 1)) > 0);
+    const fc::IsobarSet two = fc::ExtractIsobars(tet, { 1, 1, 0, 0 }, { 0.5 });
+    FC_CHECK(two.Triangles.size() == 2 && two.Pieces.size() == 1);
+    FC_CHECK(!two.Pieces[0].Closed);
+    // Outside the range: nothing.
+    FC_CHECK(fc::ExtractIsobars(tet, { 1, 1, 0, 0 }, { 2.0 }).Triangles.empty());
+    // A level equal to a corner's pressure counts that corner as above.
+    const fc::IsobarSet equal = fc::ExtractIsobars(tet, { 1, 0.5, 0, 0 }, { 0.5 });
+    FC_CHECK(equal.Triangles.size() == 2);
+  }
+  FC_CHECK_THROWS(fc::ExtractIsobars(tet, { 1, 0, 0 }, { 0.5 }), fc::InputError);
+  FC_CHECK_THROWS(fc::ExtractIsobars(tet, { 1, 0, 0, 0 }, { 0.6, 0.5 }), fc::InputError);
+  FC_CHECK_THROWS(fc::ExtractIsobars(tet, { 1, std::nan(""), 0, 0 }, { 0.5 }), fc::InputError);
+
+  // Straight tube, p = -z: each level is one planar disk at z = -level.
+  const double radius = 2, length = 20;
+  fctest::SyntheticVessel tube = fctest::StraightTube(radius, length, 8, 40);
+  const std::vector<double> tubeLevels = fc::UniformPressureLevels(-length, 0, 19);
+  const fc::IsobarSet isobars = fc::ExtractIsobars(tube.Mesh, tube.Pressure, tubeLevels);
+  FC_CHECK(isobars.Pieces.size() == tubeLevels.size());
+  FC_CHECK(IsManifold(isobars));
+  // Area of the mapped-square polygon inscribed in the circle.
+  const double polygonArea = fc::ExtractIsobars(tube.Mesh, tube.Pressure, { -10.25 }).Pieces[0].Area;
+  for (const fc::IsobarPiece& piece : isobars.Pieces)
+  {
+    FC_CHECK(!piece.Closed);
+    FC_CHECK_NEAR(piece.AreaCentroid.z(), -piece.Pressure, 1e-9);
+    FC_CHECK_NEAR(piece.AreaCentroid.head<2>().norm(), 0, 1e-9);
+    FC_CHECK_NEAR(piece.Area, polygonArea, 1e-9);
+    FC_CHECK_NEAR(piece.Normal.z(), 1, 1e-9);
+    FC_CHECK_NEAR(piece.EquivalentRadius, std::sqrt(piece.Area / M_PI), 1e-12);
+    FC_CHECK(piece.NumberOfTriangles > 0);
+  }
+  FC_CHECK(polygonArea < M_PI * radius * radius && polygonArea > 0.95 * M_PI * radius * radius);
+
+  // Levels exactly on the slice pressures (every point of a slice on the level).
+  std::vector<double> onSlices;
+  for (int k = 1; k < 40; k += 3) onSlices.push_back(-length * (40 - k) / 40.0);
+  const fc::IsobarSet exact = fc::ExtractIsobars(tube.Mesh, tube.Pressure, onSlices);
+  FC_CHECK(exact.Pieces.size() == onSlices.size());
+  FC_CHECK(IsManifold(exact));
+  for (const fc::IsobarPiece& piece : exact.Pieces)
+  {
+    FC_CHECK_NEAR(piece.Area, polygonArea, 1e-9);
+  }
+
+  // A pressure bump inside the tube makes a closed bubble next to the cross-section.
+  fctest::SyntheticVessel bumped = tube;
+  int center = -1;
+  for (int i = 0; i < bumped.Mesh.NumberOfPoints(); ++i)
+    if ((bumped.Mesh.Points[i] - Eigen::Vector3d(0, 0, 5)).norm() < 1e-9) center = i;
+  FC_CHECK(center >= 0);
+  bumped.Pressure[center] = 0;
+  const fc::IsobarSet bubble = fc::ExtractIsobars(bumped.Mesh, bumped.Pressure, { -4.0 });
+  int closed = 0;
+  for (const fc::IsobarPiece& piece : bubble.Pieces) closed += piece.Closed;
+  FC_CHECK(bubble.Pieces.size() == 2 && closed == 1);
+
+  // VTK output.
+  vtkSmartPointer<vtkPolyData> polyData = fc::IsobarsToPolyData(isobars);
+  FC_CHECK(polyData->GetNumberOfCells() == static_cast<vtkIdType>(isobars.Triangles.size()));
+  FC_CHECK(polyData->GetCellData()->GetArray("Level") && polyData->GetCellData()->GetArray("Piece") &&
+    polyData->GetCellData()->GetArray("Pressure"));
+  FC_CHECK_NEAR(polyData->GetCellData()->GetArray("Pressure")->GetTuple1(0), isobars.Pieces[0].Pressure, 0);
+
+  // Default number of levels: about one per half radius of length.
+  const int n = fc::DefaultNumberOfLevels(tube.Mesh);
+  std::printf("default levels for a %.0f x %.0f tube: %d\n", length, radius, n);
+  FC_CHECK(n >= 18 && n <= 22);
+  return EXIT_SUCCESS;
+}
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    return TestMarchingTetrahedra(argc, argv);
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
+    return EXIT_FAILURE;
+  }
+}

@@ -1,0 +1,6 @@
+flowcenterline_add_test(TestCurveGeometry SOURCES TestCurveGeometry.cxx LIBRARIES FlowCenterlineMeasurements)
+flowcenterline_add_test(TestBranchMeasurements SOURCES TestBranchMeasurements.cxx LIBRARIES FlowCenterlineMeasurements)
+flowcenterline_add_test(TestInscribedRadius SOURCES TestInscribedRadius.cxx
+  LIBRARIES FlowCenterlineMeasurements VTK::FiltersSources VTK::FiltersCore)
+flowcenterline_add_test(TestStenosis SOURCES TestStenosis.cxx LIBRARIES FlowCenterlineMeasurements)
+flowcenterline_add_test(TestPathResampling SOURCES TestPathResampling.cxx LIBRARIES FlowCenterlineMeasurements)

@@ -1,0 +1,5 @@
+flowcenterline_add_test(TestMeshStraightTube SOURCES TestMeshStraightTube.cxx
+  LIBRARIES FlowCenterlineMesh FlowCenterlinePhantoms VTK::FiltersCore VTK::FiltersGeneral)
+target_include_directories(TestMeshStraightTube PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Phantoms)
+flowcenterline_add_test(TestDelaunayTetrahedralize SOURCES TestDelaunayTetrahedralize.cxx
+  LIBRARIES FlowCenterlineMesh)

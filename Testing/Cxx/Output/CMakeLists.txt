@@ -1,0 +1,4 @@
+flowcenterline_add_test(TestJson SOURCES TestJson.cxx LIBRARIES FlowCenterlineOutput)
+flowcenterline_add_test(TestCenterlinePolyData SOURCES TestCenterlinePolyData.cxx LIBRARIES FlowCenterlineOutput VTK::IOXML)
+flowcenterline_add_test(TestMarkups SOURCES TestMarkups.cxx LIBRARIES FlowCenterlineOutput)
+flowcenterline_add_test(TestCenterlineOutputs SOURCES TestCenterlineOutputs.cxx LIBRARIES FlowCenterlineOutput VTK::IOXML)

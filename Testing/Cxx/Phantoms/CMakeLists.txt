@@ -1,0 +1,8 @@
+flowcenterline_add_test(TestStraightTubePhantom SOURCES TestStraightTubePhantom.cxx
+  LIBRARIES FlowCenterlinePhantoms VTK::FiltersCore)
+flowcenterline_add_test(TestSweptPhantoms SOURCES TestSweptPhantoms.cxx
+  LIBRARIES FlowCenterlinePhantoms VTK::FiltersCore)
+flowcenterline_add_test(TestBranchingPhantoms SOURCES TestBranchingPhantoms.cxx
+  LIBRARIES FlowCenterlinePhantoms VTK::FiltersCore)
+flowcenterline_add_test(TestPhantomModifiers SOURCES TestPhantomModifiers.cxx
+  LIBRARIES FlowCenterlinePhantoms VTK::FiltersCore)

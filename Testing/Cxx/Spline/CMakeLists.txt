@@ -1,0 +1,2 @@
+flowcenterline_add_test(TestCenterlineAccuracy SOURCES TestCenterlineAccuracy.cxx LIBRARIES FlowCenterlineSpline)
+flowcenterline_add_test(TestCatmullRomSpline SOURCES TestCatmullRomSpline.cxx LIBRARIES FlowCenterlineSpline)

@@ -1,0 +1,1 @@
+flowcenterline_add_test(TestCenterlineTree SOURCES TestCenterlineTree.cxx LIBRARIES FlowCenterlineSpline)
