@@ -19,7 +19,11 @@ find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersExtraction
-  IOGeometry IOLegacy IOPLY IOXML ImagingCore)
+  IOGeometry IOLegacy IOPLY IOXML ImagingCore
+  OPTIONAL_COMPONENTS
+  # Pictures (report) and the viewer; the library itself needs none of these.
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle IOImage
+  RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D GUISupportQt)
 find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta)
 include(${ITK_USE_FILE})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -36,8 +40,14 @@ set_target_properties(TetGen::TetGen PROPERTIES
 set(FLOWCENTERLINE_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder holding vmtk/aorta-surface.vtp and the other real test data")
 
+# Qt5 for the Widgets/ panel and the standalone viewer (optional).
+find_package(Qt5 COMPONENTS Widgets Test QUIET)
+
 enable_testing()
 add_subdirectory(Logic)
+if(Qt5_FOUND AND TARGET VTK::GUISupportQt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Widgets/CMakeLists.txt)
+  add_subdirectory(Widgets)
+endif()
 add_subdirectory(CommandLine)
 add_subdirectory(Testing)
 

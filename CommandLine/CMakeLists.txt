@@ -6,6 +6,9 @@ add_executable(flowcenterline
   FlowCommand.cxx
   ExtractCommand.cxx
   PhantomCommand.cxx
+  PathCommand.cxx
+  ReportCommand.cxx
+  BatchCommand.cxx
 )
 target_link_libraries(flowcenterline PRIVATE FlowCenterlinePipeline)
 install(TARGETS flowcenterline RUNTIME DESTINATION bin)

@@ -11,5 +11,8 @@ extern std::atomic<bool> InterruptRequested;
 int RunFlowCommand(int argc, char** argv);
 int RunExtractCommand(int argc, char** argv);
 int RunPhantomCommand(int argc, char** argv);
+int RunPathCommand(int argc, char** argv);
+int RunReportCommand(int argc, char** argv);
+int RunBatchCommand(int argc, char** argv);
 
 } // namespace fc

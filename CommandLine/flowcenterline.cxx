@@ -29,6 +29,9 @@ void PrintUsage(FILE* stream)
     "Commands:\n"
     "  extract   centerlines of a vessel surface: flow -> isobaric surfaces -> tree -> splines\n"
     "  flow      boundaries, lumen mesh and steady flow only; writes the flow field (.vtu)\n"
+    "  path      the route from the inlet to one outlet, resampled, for surgical planning\n"
+    "  report    pictures and an HTML page of an extract result\n"
+    "  batch     many cases from a CSV list, continuing past failures, resumable\n"
     "  phantom   writes a test vessel with an analytic centerline and prints its endpoints\n\n"
     "flowcenterline COMMAND --help shows a command's options.\n");
 }
@@ -58,6 +61,18 @@ int main(int argc, char** argv)
     if (command == "phantom")
     {
       return fc::RunPhantomCommand(argc, argv);
+    }
+    if (command == "path")
+    {
+      return fc::RunPathCommand(argc, argv);
+    }
+    if (command == "report")
+    {
+      return fc::RunReportCommand(argc, argv);
+    }
+    if (command == "batch")
+    {
+      return fc::RunBatchCommand(argc, argv);
     }
     std::fprintf(stderr, "flowcenterline: unknown command '%s'\n", command.c_str());
     PrintUsage(stderr);

@@ -5,6 +5,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build
   libvtk9-dev libinsighttoolkit5-dev libtet1.5-dev libeigen3-dev
+  # the viewer and its tests (Qt5 with VTK's Qt widget), off-screen rendering
+  qtbase5-dev libvtk9-qt-dev xvfb xauth
 )
 missing=()
 for package in "${packages[@]}"; do
