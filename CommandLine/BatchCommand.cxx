@@ -1,12 +1,624 @@
-// flowcenterline batch (being written).
+// flowcenterline batch LIST.csv -o DIR: many extract runs, unattended.
+//
+// Each case runs as its own `flowcenterline extract` process, so a case that
+// fails, runs out of memory or even crashes cannot take the batch down, and
+// its memory is returned before the next one. A case is done when its folder
+// holds the "completed" marker, written last, after extract exited 0; a
+// second batch run over the same DIR skips done cases and retries the rest.
+#include "AtomicFile.h"
 #include "Commands.h"
 #include "Errors.h"
+#include "TextFile.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
 
 namespace fc {
 
-int RunBatchCommand(int, char**)
+namespace {
+
+const char* const CompletedMarker = "completed";
+const char* const LogName = "log.txt";
+
+struct BatchCase {
+  int Row = 0;              // line of the list, for messages
+  std::string Name;         // folder under DIR
+  std::string Input;
+  std::string Inlet;        // "X,Y,Z" or empty
+  std::vector<std::string> Outlets;
+  std::vector<std::string> Options;
+};
+
+struct CaseOutcome {
+  std::string Status;       // ok, done-earlier, failed, crashed, timeout, interrupted, not-run
+  int ExitCode = 0;
+  std::string Error;
+  double Seconds = 0;
+};
+
+std::string Trim(const std::string& text)
 {
-  throw InputError("the batch command is not available yet");
+  const size_t begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos)
+  {
+    return std::string();
+  }
+  return text.substr(begin, text.find_last_not_of(" \t\r\n") - begin + 1);
+}
+
+std::string Lower(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+// RFC 4180 records: fields separated by commas, optionally in double quotes
+// (a quoted field may hold commas, newlines and "" for a quote). Blank lines
+// and lines starting with '#' are skipped. Each record keeps its first line.
+std::vector<std::pair<int, std::vector<std::string>>> ReadCsv(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw InputError(path + ": the case list cannot be read (does it exist?)");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::vector<std::pair<int, std::vector<std::string>>> records;
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false, fieldWasQuoted = false, lineStart = true;
+  int line = 1, recordLine = 1;
+  auto endField = [&]() {
+    fields.push_back(fieldWasQuoted ? field : Trim(field));
+    field.clear();
+    fieldWasQuoted = false;
+  };
+  auto endRecord = [&]() {
+    endField();
+    const bool blank = fields.size() == 1 && fields[0].empty() && !fieldWasQuoted;
+    if (!blank)
+    {
+      records.emplace_back(recordLine, fields);
+    }
+    fields.clear();
+  };
+  for (size_t i = 0; i < text.size(); ++i)
+  {
+    const char c = text[i];
+    if (lineStart && !quoted && c == '#')
+    {
+      while (i < text.size() && text[i] != '\n')
+      {
+        ++i;
+      }
+      ++line;
+      recordLine = line;
+      continue;
+    }
+    lineStart = false;
+    if (quoted)
+    {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+      {
+        field += '"';
+        ++i;
+      }
+      else if (c == '"')
+      {
+        quoted = false;
+      }
+      else
+      {
+        line += c == '\n' ? 1 : 0;
+        field += c;
+      }
+    }
+    else if (c == '"' && Trim(field).empty())
+    {
+      field.clear();
+      quoted = true;
+      fieldWasQuoted = true;
+    }
+    else if (c == ',')
+    {
+      endField();
+    }
+    else if (c == '\n')
+    {
+      endRecord();
+      ++line;
+      recordLine = line;
+      lineStart = true;
+    }
+    else if (c != '\r' && !(fieldWasQuoted && (c == ' ' || c == '\t')))
+    {
+      if (fieldWasQuoted)
+      {
+        throw InputError(path + ":" + std::to_string(line) + ": text after a closing quote");
+      }
+      field += c;
+    }
+  }
+  if (quoted)
+  {
+    throw InputError(path + ":" + std::to_string(recordLine) + ": a quoted field is not closed");
+  }
+  if (!field.empty() || !fields.empty() || fieldWasQuoted)
+  {
+    endRecord();
+  }
+  return records;
+}
+
+std::vector<std::string> Split(const std::string& text, char separator)
+{
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator))
+  {
+    part = Trim(part);
+    if (!part.empty())
+    {
+      parts.push_back(part);
+    }
+  }
+  return parts;
+}
+
+std::vector<std::string> SplitWhitespace(const std::string& text)
+{
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (stream >> part)
+  {
+    parts.push_back(part);
+  }
+  return parts;
+}
+
+// A folder name from a case name or an input path: its stem, with anything
+// but letters, digits, '-', '_' and '.' replaced by '_'.
+std::string FolderName(const std::string& text)
+{
+  std::string name = text;
+  const size_t slash = name.find_last_of('/');
+  if (slash != std::string::npos)
+  {
+    name = name.substr(slash + 1);
+  }
+  for (const char* extension : { ".seg.nrrd", ".nii.gz", ".vtp", ".stl", ".obj", ".ply", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd" })
+  {
+    const size_t length = std::strlen(extension);
+    if (name.size() > length && Lower(name.substr(name.size() - length)) == extension)
+    {
+      name = name.substr(0, name.size() - length);
+      break;
+    }
+  }
+  for (char& c : name)
+  {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+    {
+      c = '_';
+    }
+  }
+  if (name.empty() || name == "." || name == "..")
+  {
+    name = "case";
+  }
+  return name;
+}
+
+std::vector<BatchCase> ReadCaseList(const std::string& path)
+{
+  const auto records = ReadCsv(path);
+  std::vector<std::string> columns = { "input", "inlet", "outlets", "options" };
+  size_t first = 0;
+  if (!records.empty() && !records[0].second.empty() &&
+    (Lower(records[0].second[0]) == "input" || Lower(records[0].second[0]) == "case"))
+  {
+    columns.clear();
+    for (const std::string& column : records[0].second)
+    {
+      const std::string name = Lower(column);
+      if (name != "case" && name != "input" && name != "inlet" && name != "outlets" && name != "options")
+      {
+        throw InputError(path + ":" + std::to_string(records[0].first) + ": unknown column '" + column +
+          "' (columns: case, input, inlet, outlets, options)");
+      }
+      columns.push_back(name);
+    }
+    first = 1;
+  }
+  const std::string folder = path.find('/') == std::string::npos ? std::string() : path.substr(0, path.rfind('/') + 1);
+  std::vector<BatchCase> cases;
+  std::set<std::string> names;
+  for (size_t r = first; r < records.size(); ++r)
+  {
+    const auto& record = records[r];
+    const std::string where = path + ":" + std::to_string(record.first);
+    if (record.second.size() > columns.size())
+    {
+      throw InputError(where + ": " + std::to_string(record.second.size()) + " fields, but the list has " +
+        std::to_string(columns.size()) + " columns (quote fields holding commas: \"X,Y,Z\")");
+    }
+    std::map<std::string, std::string> values;
+    for (size_t c = 0; c < record.second.size(); ++c)
+    {
+      values[columns[c]] = record.second[c];
+    }
+    BatchCase item;
+    item.Row = record.first;
+    item.Input = values["input"];
+    if (item.Input.empty())
+    {
+      throw InputError(where + ": no input file");
+    }
+    if (item.Input[0] != '/' && !folder.empty())
+    {
+      item.Input = folder + item.Input; // relative to the list
+    }
+    item.Inlet = values["inlet"];
+    item.Outlets = Split(values["outlets"], ';');
+    item.Options = SplitWhitespace(values["options"]);
+    for (const std::string& option : item.Options)
+    {
+      if (option == "-o" || option == "--output")
+      {
+        throw InputError(where + ": options must not name the output (the batch gives each case its folder)");
+      }
+    }
+    std::string name = FolderName(values.count("case") && !values["case"].empty() ? values["case"] : values["input"]);
+    const std::string base = name;
+    for (int k = 2; names.count(name); ++k)
+    {
+      name = base + "-" + std::to_string(k);
+    }
+    names.insert(name);
+    item.Name = name;
+    cases.push_back(item);
+  }
+  if (cases.empty())
+  {
+    throw InputError(path + ": the case list holds no cases");
+  }
+  return cases;
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat info;
+  return stat(path.c_str(), &info) == 0;
+}
+
+std::string ReadSmallFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The last "flowcenterline: ..." line of a case's log: its error.
+std::string LastError(const std::string& logPath)
+{
+  std::ifstream in(logPath);
+  std::string line, error;
+  while (std::getline(in, line))
+  {
+    if (line.compare(0, 16, "flowcenterline: ") == 0)
+    {
+      error = line.substr(16);
+    }
+  }
+  return error;
+}
+
+std::string SelfPath(const char* argv0)
+{
+  char buffer[4096];
+  const ssize_t length = readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
+  if (length > 0)
+  {
+    buffer[length] = '\0';
+    return buffer;
+  }
+  return argv0;
+}
+
+CaseOutcome RunCase(const std::string& tool, const BatchCase& item, const std::string& folder, double timeoutSeconds)
+{
+  std::vector<std::string> arguments = { "flowcenterline", "extract", item.Input };
+  if (!item.Inlet.empty())
+  {
+    arguments.insert(arguments.end(), { "--inlet", item.Inlet });
+  }
+  for (const std::string& outlet : item.Outlets)
+  {
+    arguments.insert(arguments.end(), { "--outlet", outlet });
+  }
+  arguments.insert(arguments.end(), item.Options.begin(), item.Options.end());
+  arguments.insert(arguments.end(), { "-o", folder });
+  std::vector<char*> argv;
+  for (std::string& argument : arguments)
+  {
+    argv.push_back(&argument[0]);
+  }
+  argv.push_back(nullptr);
+
+  const std::string logPath = folder + "/" + LogName;
+  CaseOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    throw ComputeError(std::string("batch: cannot start a process: ") + std::strerror(errno));
+  }
+  if (child == 0)
+  {
+    const int log = open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log >= 0)
+    {
+      dup2(log, STDOUT_FILENO);
+      dup2(log, STDERR_FILENO);
+      close(log);
+    }
+    execv(tool.c_str(), argv.data());
+    std::fprintf(stderr, "flowcenterline: cannot run %s: %s\n", tool.c_str(), std::strerror(errno));
+    _exit(127);
+  }
+  int status = 0;
+  bool timedOut = false, forwarded = false;
+  for (;;)
+  {
+    const pid_t done = waitpid(child, &status, WNOHANG);
+    if (done == child)
+    {
+      break;
+    }
+    if (done < 0 && errno != EINTR)
+    {
+      throw ComputeError(std::string("batch: lost the case process: ") + std::strerror(errno));
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (InterruptRequested && !forwarded)
+    {
+      // Ctrl-C reaches the whole process group; a kill of the batch alone
+      // is passed on, so the case stops at its next check and writes nothing.
+      forwarded = true;
+      kill(child, SIGINT);
+    }
+    if (timeoutSeconds > 0 && elapsed > timeoutSeconds && !timedOut)
+    {
+      timedOut = true;
+      kill(child, SIGKILL);
+    }
+    if (done == 0)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  outcome.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (WIFEXITED(status))
+  {
+    outcome.ExitCode = WEXITSTATUS(status);
+    outcome.Status = outcome.ExitCode == 0 ? "ok" : outcome.ExitCode == 4 ? "interrupted" : "failed";
+    if (outcome.ExitCode != 0)
+    {
+      outcome.Error = LastError(logPath);
+      if (outcome.Error.empty())
+      {
+        outcome.Error = "exit status " + std::to_string(outcome.ExitCode) + " (see " + logPath + ")";
+      }
+    }
+  }
+  else
+  {
+    const int signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    outcome.ExitCode = 128 + signal;
+    if (timedOut)
+    {
+      outcome.Status = "timeout";
+      char text[96];
+      std::snprintf(text, sizeof(text), "stopped after %.0f s (--case-timeout)", timeoutSeconds);
+      outcome.Error = text;
+    }
+    else
+    {
+      outcome.Status = "crashed";
+      outcome.Error = std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
+    }
+  }
+  return outcome;
+}
+
+std::string CsvField(const std::string& text)
+{
+  if (text.find_first_of(",\"\n\r") == std::string::npos)
+  {
+    return text;
+  }
+  std::string quoted = "\"";
+  for (char c : text)
+  {
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' || c == '\r' ? ' ' : c);
+  }
+  return quoted + "\"";
+}
+
+void WriteSummary(const std::string& path, const std::vector<BatchCase>& cases, const std::vector<CaseOutcome>& outcomes)
+{
+  std::string text = "case,status,exit_code,error,seconds\n";
+  for (size_t i = 0; i < cases.size(); ++i)
+  {
+    char seconds[32];
+    std::snprintf(seconds, sizeof(seconds), "%.2f", outcomes[i].Seconds);
+    text += CsvField(cases[i].Name) + "," + outcomes[i].Status + "," + std::to_string(outcomes[i].ExitCode) + "," +
+      CsvField(outcomes[i].Error) + "," + seconds + "\n";
+  }
+  WriteTextFile(text, path);
+}
+
+void PrintHelp()
+{
+  std::printf(
+    "usage: flowcenterline batch LIST.csv -o DIR [--case-timeout SECONDS] [--quiet]\n\n"
+    "Runs `flowcenterline extract` for every case of LIST.csv, each in DIR/<case>/, continuing past\n"
+    "failing cases. LIST.csv columns: input,inlet,outlets,options (or a header line naming them,\n"
+    "optionally with a 'case' column for the folder name):\n"
+    "  input    surface or labelmap file (relative paths are relative to LIST.csv)\n"
+    "  inlet    \"X,Y,Z\" (quoted: it holds commas), or empty when extract finds the ends itself\n"
+    "  outlets  \"X,Y,Z;X,Y,Z;...\"\n"
+    "  options  further extract options, separated by spaces (e.g. --cells-across 8)\n"
+    "Lines starting with # are comments. Each case folder gets extract's outputs, log.txt (its\n"
+    "standard error) and, written last on success, the marker 'completed'. Running the same batch\n"
+    "again skips completed cases and retries the others. DIR/summary.csv lists case, status (ok,\n"
+    "done-earlier, failed, crashed, timeout, interrupted, not-run), exit_code, error and seconds;\n"
+    "it is rewritten after every case.\n"
+    "Exit status: 0 every case done, 3 some case failed, 4 interrupted, 1/2 bad usage or list.\n");
+}
+
+} // namespace
+
+int RunBatchCommand(int argc, char** argv)
+{
+  std::string list, output;
+  double timeoutSeconds = 0;
+  bool quiet = false;
+  for (int i = 2; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if (argument == "--help" || argument == "-h")
+    {
+      PrintHelp();
+      return 0;
+    }
+    if ((argument == "-o" || argument == "--output") && i + 1 < argc)
+    {
+      output = argv[++i];
+    }
+    else if (argument == "--case-timeout" && i + 1 < argc)
+    {
+      char* end = nullptr;
+      timeoutSeconds = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !std::isfinite(timeoutSeconds) || timeoutSeconds <= 0)
+      {
+        throw InputError(std::string("--case-timeout: '") + argv[i] + "' is not a number of seconds");
+      }
+    }
+    else if (argument == "--quiet")
+    {
+      quiet = true;
+    }
+    else if (!argument.empty() && argument[0] != '-' && list.empty())
+    {
+      list = argument;
+    }
+    else
+    {
+      throw InputError("batch: unknown or incomplete option " + argument + " (see flowcenterline batch --help)");
+    }
+  }
+  if (list.empty() || output.empty())
+  {
+    throw InputError("batch: give the case list and the output folder: flowcenterline batch LIST.csv -o DIR");
+  }
+  const std::vector<BatchCase> cases = ReadCaseList(list);
+  MakeDirectories(output);
+  const std::string tool = SelfPath(argv[0]);
+  const std::string summary = output + "/summary.csv";
+
+  std::vector<CaseOutcome> outcomes(cases.size());
+  for (CaseOutcome& outcome : outcomes)
+  {
+    outcome.Status = "not-run";
+  }
+  int failed = 0;
+  bool interrupted = false;
+  for (size_t i = 0; i < cases.size(); ++i)
+  {
+    const BatchCase& item = cases[i];
+    const std::string folder = output + "/" + item.Name;
+    CaseOutcome& outcome = outcomes[i];
+    if (Exists(folder + "/" + CompletedMarker))
+    {
+      outcome.Status = "done-earlier";
+      outcome.Seconds = std::atof(ReadSmallFile(folder + "/" + CompletedMarker).c_str());
+    }
+    else if (InterruptRequested)
+    {
+      interrupted = true;
+      break;
+    }
+    else
+    {
+      MakeDirectories(folder);
+      outcome = RunCase(tool, item, folder, timeoutSeconds);
+      if (outcome.Status == "ok")
+      {
+        char seconds[32];
+        std::snprintf(seconds, sizeof(seconds), "%.3f\n", outcome.Seconds);
+        WriteTextFile(seconds, folder + "/" + CompletedMarker); // last: the case is done
+      }
+      else if (outcome.Status == "interrupted" || InterruptRequested)
+      {
+        outcome.Status = "interrupted";
+        interrupted = true;
+      }
+      else
+      {
+        ++failed;
+      }
+    }
+    if (!quiet)
+    {
+      std::fprintf(stderr, "[%zu/%zu] %s: %s (%.1f s)%s%s\n", i + 1, cases.size(), item.Name.c_str(),
+        outcome.Status.c_str(), outcome.Seconds, outcome.Error.empty() ? "" : ": ", outcome.Error.c_str());
+    }
+    WriteSummary(summary, cases, outcomes);
+    if (interrupted)
+    {
+      break;
+    }
+  }
+  WriteSummary(summary, cases, outcomes);
+  if (interrupted)
+  {
+    std::fprintf(stderr, "flowcenterline: batch interrupted; run it again to continue (%s)\n", summary.c_str());
+    return 4;
+  }
+  if (failed > 0)
+  {
+    std::fprintf(stderr, "flowcenterline: %d of %zu cases failed (%s)\n", failed, cases.size(), summary.c_str());
+    return 3;
+  }
+  if (!quiet)
+  {
+    std::fprintf(stderr, "all %zu cases done (%s)\n", cases.size(), summary.c_str());
+  }
+  return 0;
 }
 
 } // namespace fc

@@ -12,3 +12,8 @@ add_executable(flowcenterline
 )
 target_link_libraries(flowcenterline PRIVATE FlowCenterlinePipeline)
 install(TARGETS flowcenterline RUNTIME DESTINATION bin)
+# `flowcenterline report` renders only where VTK has its rendering modules.
+if(TARGET FlowCenterlineReport)
+  target_link_libraries(flowcenterline PRIVATE FlowCenterlineReport)
+  target_compile_definitions(flowcenterline PRIVATE FLOWCENTERLINE_HAVE_REPORT)
+endif()

@@ -1,5 +1,6 @@
 #include "CommandLineOptions.h"
 #include "Errors.h"
+#include "MemoryGuard.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +48,22 @@ Eigen::Vector3d ParsePoint(const std::string& option, const std::string& text)
   return Eigen::Vector3d(values[0], values[1], values[2]);
 }
 
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text)
+{
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, ','))
+  {
+    values.push_back(ParseNumber(option, part));
+  }
+  if (values.empty())
+  {
+    throw InputError("--" + option + ": no value given");
+  }
+  return values;
+}
+
 template <class Enum>
 Enum ParseChoice(const std::string& option, const std::string& text, const std::vector<std::pair<std::string, Enum>>& choices)
 {
@@ -69,6 +86,19 @@ const char* SharedOptionsHelp()
   return R"(Endpoints (file coordinates, millimetres):
   --inlet X,Y,Z            a point on or near the inlet end of the vessel
   --outlet X,Y,Z           a point on or near an outlet end (repeat for each outlet)
+  --endpoints FILE.mrk.json  a Slicer point list: unselected point = inlet, selected = outlets
+                           (all selected: the first is the inlet); LPS or RAS as the file says
+  --auto-endpoints         find the vessel ends of a closed surface or labelmap (widest = inlet
+                           unless --inlet is given); writes them to endpoints.mrk.json for review
+  --cap-ids ID,ID,...      ModelFaceID values of the caps, inlet first (default: every face but
+                           the wall, widest = inlet)
+  With no endpoints, a surface with open ends uses each rim (widest = inlet).
+
+Labelmap input (NRRD, NIfTI .nii/.nii.gz, MetaImage .mha/.mhd, Slicer .seg.nrrd):
+  --segment NAME           the segment of a .seg.nrrd (default: the only one)
+  --label N                the label value of the lumen
+  --threshold LOW[,HIGH]   lumen = voxels with LOW <= value <= HIGH (grey-level images, level sets)
+  The surface is built in the image's physical (LPS) space.
 
 Mesh:
   --cells-across N         cells across the local vessel diameter inside the lumen (default 10)
@@ -78,6 +108,7 @@ Mesh:
   --radius-edge-ratio F    TetGen quality bound, > 1.1 (default 1.5)
   --max-edge MM            upper bound on edge lengths, mm (default: none)
   --no-intersection-check  skip TetGen's self-intersection check (faster; unsafe input may crash TetGen)
+  --max-memory SIZE        refuse a run whose mesh would need more (e.g. 8G, 512M; default half the RAM)
 
 Flow (lengths mm, speed mm/s, viscosity Pa*s, density kg/m^3, pressure Pa):
   --viscosity MU           dynamic viscosity (default 0.0035, blood)
@@ -147,6 +178,37 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
       haveInlet = true;
     }
     else if (key == "outlet") outlets.push_back(ParsePoint(key, value()));
+    else if (key == "endpoints") options.EndpointsFile = value();
+    else if (key == "auto-endpoints") options.AutoEndpoints = true;
+    else if (key == "segment")
+    {
+      options.SegmentName = value();
+      if (options.SegmentName.empty())
+      {
+        throw InputError("--segment: give the segment's name");
+      }
+    }
+    else if (key == "label") options.Label = ParseInteger(key, value());
+    else if (key == "threshold")
+    {
+      const std::vector<double> range = ParseNumberList(key, value());
+      if (range.size() > 2 || (range.size() == 2 && range[1] < range[0]))
+      {
+        throw InputError("--threshold: give LOW or LOW,HIGH with LOW <= HIGH");
+      }
+      options.Threshold = std::make_pair(range[0], range.size() == 2 ? range[1] : HUGE_VAL);
+    }
+    else if (key == "cap-ids")
+    {
+      for (double id : ParseNumberList(key, value()))
+      {
+        if (id != std::floor(id) || std::fabs(id) > 1e9)
+        {
+          throw InputError("--cap-ids: " + std::to_string(id) + " is not a whole number");
+        }
+        options.CapIds.push_back(static_cast<int>(id));
+      }
+    }
     else if (key == "output") options.Output = value();
     else if (key == "summary-json") options.SummaryJson = true;
     else if (key == "quiet") options.Quiet = true;
@@ -156,6 +218,7 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
     else if (key == "radius-edge-ratio") p.Mesh.RadiusEdgeRatio = ParseNumber(key, value());
     else if (key == "max-edge") p.Mesh.MaxEdgeLength = ParseNumber(key, value());
     else if (key == "no-intersection-check") p.Mesh.CheckSelfIntersections = false;
+    else if (key == "max-memory") MemoryGuard::SetLimitBytes(MemoryGuard::ParseSize("--max-memory", value()));
     else if (key == "viscosity") p.Flow.Viscosity = ParseNumber(key, value());
     else if (key == "density") p.Flow.Density = ParseNumber(key, value());
     else if (key == "inlet-speed") p.Flow.InletSpeed = ParseNumber(key, value());
@@ -190,9 +253,18 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
     else throw InputError("unknown option " + argument + " (see --help)");
   }
   p.Endpoints.insert(p.Endpoints.end(), outlets.begin(), outlets.end());
+  options.InletGiven = haveInlet;
   if (!outlets.empty() && !haveInlet)
   {
     throw InputError("outlets given without --inlet");
+  }
+  if (!options.EndpointsFile.empty() && !p.Endpoints.empty())
+  {
+    throw InputError("--endpoints: give the endpoints either in a file or with --inlet/--outlet, not both");
+  }
+  if (options.Label && options.Threshold)
+  {
+    throw InputError("--label and --threshold: give one of them");
   }
   if (!options.Positional.empty())
   {

@@ -5,13 +5,22 @@
 #include "FlowCenterlinePipeline.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace fc {
 
 struct CommandLineOptions {
-  std::string Input;                  // surface file
+  std::string Input;                  // surface file, labelmap, segmentation or volume
+  // Input and endpoint options (read by ReadInputSurface):
+  std::string SegmentName;            // --segment NAME (.seg.nrrd)
+  std::optional<int> Label;           // --label N
+  std::optional<std::pair<double, double>> Threshold; // --threshold LOW[,HIGH]
+  std::string EndpointsFile;          // --endpoints FILE.mrk.json
+  bool AutoEndpoints = false;         // --auto-endpoints
+  std::vector<int> CapIds;            // --cap-ids ID,ID,...
+  bool InletGiven = false;            // --inlet was given (Pipeline.Endpoints[0] is it)
   std::string Output;                 // -o: file (flow) or folder (extract)
   PipelineParameters Pipeline;
   bool SummaryJson = false;           // --summary-json: one JSON line on stdout

@@ -2,6 +2,8 @@
 // The whole method: flow, isobaric surfaces, tree, splines, measurements, outputs.
 #include "AtomicFile.h"
 #include "CenterlineOutputs.h"
+#include "CenterlinePolyData.h"
+#include "IsobarOutput.h"
 #include "Commands.h"
 #include "CommandLineOptions.h"
 #include "Errors.h"
@@ -11,7 +13,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <sys/stat.h>
 
 namespace fc {
 
@@ -28,12 +29,14 @@ int RunExtractCommand(int argc, char** argv)
                 "  endpoints.mrk.json        the inlet (unselected) and outlets (selected) as a Slicer point list\n"
                 "  tree.json                 branches, parents, bifurcations, the branch path to each outlet\n"
                 "  measurements.csv          per-branch length, tortuosity, curvature, radii\n"
+                "  surface.vtp               the capped surface (BoundaryId: 0 wall, 1 inlet, 2.. outlets)\n"
+                "  isobars.vtp               isobaric surfaces (Level, Piece, Pressure)\n"
                 "A failed run writes nothing and leaves earlier results in OUTDIR as they were.\n"
                 "SURFACE: STL, VTP, OBJ or PLY.\n\n%s",
       SharedOptionsHelp());
     return 0;
   }
-  const CommandLineOptions options = ParseCommandLine(argc, argv, 2);
+  CommandLineOptions options = ParseCommandLine(argc, argv, 2);
   if (options.Output.empty())
   {
     throw InputError("give the output folder with -o OUTDIR");
@@ -43,25 +46,16 @@ int RunExtractCommand(int argc, char** argv)
   ConnectPipeline(pipeline, options);
   PipelineResult result = pipeline.Run(surface, options.Pipeline);
 
-  // Everything is computed before the first file is written.
+  // Everything is computed before the first file is written. A new folder is
+  // filled under a temporary name and renamed into place when complete; in an
+  // existing folder each file replaces its predecessor only once written.
   const auto start = std::chrono::steady_clock::now();
-  struct stat info;
-  const bool folderExisted = stat(options.Output.c_str(), &info) == 0;
-  try
-  {
-    WriteCenterlineOutputs(result.Centerline, result.Measurements, options.Output);
-  }
-  catch (...)
-  {
-    if (!folderExisted)
-    {
-      std::string command = options.Output;
-      // Remove what this run created; an existing folder keeps its earlier files.
-      std::remove((command + "/curves").c_str());
-      std::remove(command.c_str());
-    }
-    throw;
-  }
+  WriteOutputFolder(options.Output, [&](const std::string& folder) {
+    WriteCenterlineOutputs(result.Centerline, result.Measurements, folder);
+    // The capped surface and the isobaric surfaces, for the report and viewers.
+    WritePolyDataFile(result.Capped.Surface, folder + "/surface.vtp");
+    WriteIsobarSurfaces(result.Mesh, result.Flow.Pressure, folder + "/isobars.vtp");
+  });
   result.StageSeconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 
   double total = 0;

@@ -23,7 +23,7 @@ int RunFlowCommand(int argc, char** argv)
       SharedOptionsHelp());
     return 0;
   }
-  const CommandLineOptions options = ParseCommandLine(argc, argv, 2);
+  CommandLineOptions options = ParseCommandLine(argc, argv, 2);
   if (options.Output.empty())
   {
     throw InputError("give the output file with -o flow.vtu");
@@ -37,6 +37,7 @@ int RunFlowCommand(int argc, char** argv)
   ConnectPipeline(pipeline, options);
   const PipelineResult result = pipeline.RunFlow(surface, options.Pipeline);
   WriteFlowField(options.Output, result.Mesh, result.Flow);
+  WriteDetectedEndpoints(options);
 
   const FlowField& flow = result.Flow;
   std::fprintf(stderr, "%d tetrahedra, %d points; inflow %.6g mm^3/s, outflow %.6g mm^3/s; inlet pressure %.6g Pa\n",

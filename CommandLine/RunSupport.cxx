@@ -1,7 +1,9 @@
 #include "RunSupport.h"
 #include "Commands.h"
 #include "Errors.h"
-#include "SurfaceReader.h"
+#include "AtomicFile.h"
+#include "Markups.h"
+#include "VesselInput.h"
 
 #include <cstdio>
 #include <memory>
@@ -9,13 +11,100 @@
 
 namespace fc {
 
+namespace {
+
+VesselInputOptions InputOptions(const CommandLineOptions& options)
+{
+  VesselInputOptions input;
+  input.Labelmap.SegmentName = options.SegmentName;
+  input.Labelmap.Selection.Label = options.Label;
+  input.Labelmap.Selection.Threshold = options.Threshold;
+  input.AutoEndpoints = options.AutoEndpoints;
+  input.CapIds = options.CapIds;
+  const std::vector<Eigen::Vector3d>& given = options.Pipeline.Endpoints;
+  if (options.InletGiven && !given.empty())
+  {
+    input.Inlet = given.front();
+    input.Outlets.assign(given.begin() + 1, given.end());
+  }
+  if (!options.EndpointsFile.empty())
+  {
+    std::vector<MarkedPoint> points;
+    for (const MarkupsControlPoint& point : ReadPointListMarkups(options.EndpointsFile))
+    {
+      points.push_back({ point.Position, point.Selected });
+    }
+    SetEndpointsFromMarkedPoints(points, input, options.EndpointsFile);
+  }
+  return input;
+}
+
+bool HasExtension(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  return dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadInputSurface(CommandLineOptions& options)
+{
+  const VesselInput input = ReadVesselInput(options.Input, InputOptions(options));
+  if (!options.Quiet)
+  {
+    for (const std::string& note : input.Notes)
+    {
+      std::fprintf(stderr, "note: %s\n", note.c_str());
+    }
+  }
+  options.Pipeline.Endpoints = input.Endpoints;
+  options.AutoEndpoints = options.AutoEndpoints && input.EndpointsDetected;
+  return input.Surface;
+}
+
+void WriteDetectedEndpoints(const CommandLineOptions& options)
+{
+  if (!options.AutoEndpoints)
+  {
+    return;
+  }
+  std::string folder = options.Output.empty() ? std::string(".") : options.Output;
+  if (!options.Output.empty() && HasExtension(options.Output))
+  {
+    const size_t slash = options.Output.find_last_of('/');
+    folder = slash == std::string::npos ? std::string(".") : options.Output.substr(0, slash);
+  }
+  MakeDirectories(folder);
+  std::vector<MarkupsControlPoint> points;
+  for (size_t k = 0; k < options.Pipeline.Endpoints.size(); ++k)
+  {
+    MarkupsControlPoint point;
+    point.Label = k == 0 ? "inlet" : "outlet " + std::to_string(k);
+    point.Position = options.Pipeline.Endpoints[k];
+    point.Selected = k != 0;
+    point.Description = "found by --auto-endpoints";
+    points.push_back(point);
+  }
+  const std::string path = folder + "/endpoints.mrk.json";
+  WriteJsonFile(BuildPointListMarkups(points), path);
+  if (!options.Quiet)
+  {
+    std::fprintf(stderr, "note: endpoints written to %s for review\n", path.c_str());
+  }
+}
+
+
+
 vtkSmartPointer<vtkPolyData> ReadInputSurface(const CommandLineOptions& options)
 {
-  if (options.Input.empty())
+  CommandLineOptions copy = options;
+  const vtkSmartPointer<vtkPolyData> surface = ReadInputSurface(copy);
+  if (copy.Pipeline.Endpoints != options.Pipeline.Endpoints)
   {
-    throw InputError("no input surface given (see --help)");
+    throw InputError("this command needs the endpoints given with --inlet X,Y,Z --outlet X,Y,Z");
   }
-  return ReadSurface(options.Input);
+  return surface;
 }
 
 void ConnectPipeline(FlowCenterlinePipeline& pipeline, const CommandLineOptions& options)

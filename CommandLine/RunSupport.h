@@ -9,11 +9,25 @@
 
 namespace fc {
 
-// Reads the surface named by options.Input (InputError when missing).
+// Reads options.Input: a surface (STL, VTP, OBJ, PLY) or a labelmap / volume
+// (NRRD, NIfTI, MetaImage, .seg.nrrd) through ITK, and resolves the
+// endpoints into options.Pipeline.Endpoints: --inlet/--outlet, --endpoints
+// FILE.mrk.json, ModelFaceID caps (--cap-ids), open rims, or
+// --auto-endpoints (which also writes endpoints.mrk.json into the output
+// folder, or beside the output file). Notes go to standard error unless quiet.
+// InputError when the input is missing or unusable.
+vtkSmartPointer<vtkPolyData> ReadInputSurface(CommandLineOptions& options);
+// For callers holding const options: the same reading; the endpoints must
+// then be given with --inlet/--outlet (InputError otherwise).
 vtkSmartPointer<vtkPolyData> ReadInputSurface(const CommandLineOptions& options);
 
 // Connects progress (stderr, one line per change of stage or detail unless
 // quiet) and interruption to the pipeline.
+// After a successful run with --auto-endpoints: the endpoints found, as a
+// Slicer point list endpoints.mrk.json beside the output, for review. (Written
+// only on success, so a failed run leaves nothing behind.)
+void WriteDetectedEndpoints(const CommandLineOptions& options);
+
 void ConnectPipeline(FlowCenterlinePipeline& pipeline, const CommandLineOptions& options);
 
 } // namespace fc

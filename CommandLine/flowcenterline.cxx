@@ -36,6 +36,20 @@ void PrintUsage(FILE* stream)
     "flowcenterline COMMAND --help shows a command's options.\n");
 }
 
+// Errors of the later stages speak of "the vessel surface" or "the inlet";
+// in a batch log the input file must be named too.
+std::string NameInput(int argc, char** argv, const std::string& message)
+{
+  const std::string command = argv[1];
+  if (argc < 3 || argv[2][0] == '-' || (command != "extract" && command != "flow" && command != "path"))
+  {
+    return message;
+  }
+  const std::string input = argv[2];
+  const std::string name = input.substr(input.find_last_of('/') + 1);
+  return message.find(name) != std::string::npos ? message : input + ": " + message;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -80,12 +94,12 @@ int main(int argc, char** argv)
   }
   catch (const fc::InputError& error)
   {
-    std::fprintf(stderr, "flowcenterline: %s\n", error.what());
+    std::fprintf(stderr, "flowcenterline: %s\n", NameInput(argc, argv, error.what()).c_str());
     return 2;
   }
   catch (const fc::ComputeError& error)
   {
-    std::fprintf(stderr, "flowcenterline: %s\n", error.what());
+    std::fprintf(stderr, "flowcenterline: %s\n", NameInput(argc, argv, error.what()).c_str());
     return 3;
   }
   catch (const fc::Cancelled&)

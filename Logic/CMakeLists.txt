@@ -2,6 +2,7 @@
 # Each stage's folder says what it computes; Pipeline/ joins them.
 set(FLOWCENTERLINE_STAGES
   Core        # shared types: meshes, boundaries, errors, progress
+  Segmentation # labelmaps and segmentations to a lumen surface (ITK)
   Surface     # read, clean, orient and check a vessel surface
   Boundaries  # cut and cap the inlet and outlets
   Mesh        # tetrahedral mesh of the lumen (TetGen)
@@ -11,6 +12,7 @@ set(FLOWCENTERLINE_STAGES
   Spline      # Catmull-Rom fit through each branch
   Measurements # radius, length, curvature, tortuosity, stenosis
   Output      # centerline.vtp, paths.vtp, Markups curves, tree.json
+  Report      # pictures and the HTML report (only with VTK's OpenGL rendering)
   Phantoms    # tubes with analytic centerlines, for tests and samples
   Pipeline    # the whole job, with progress and cancellation
 )

@@ -308,6 +308,17 @@ private:
     plane.Normal = outward;
     plane.Origin = level * outward;
     PlaneCutTrial trial = TryPlaneCut(this->Mesh, this->PointTriangles, plane, this->Seed, this->SnapTolerance, this->MaxRegion);
+    // Surfaces from labelmaps have flat steps on voxel planes; a plane that
+    // happens to lie in one is moved off it, a little inward then outward.
+    for (double shift : { -3.0, 3.0, -6.0 })
+    {
+      if (trial.Valid || trial.Problem.find("lies in the cutting plane") == std::string::npos)
+      {
+        break;
+      }
+      plane.Origin = (level + shift * this->SnapTolerance) * outward;
+      trial = TryPlaneCut(this->Mesh, this->PointTriangles, plane, this->Seed, this->SnapTolerance, this->MaxRegion);
+    }
     if (!trial.Valid)
     {
       this->LastProblem = trial.Problem;

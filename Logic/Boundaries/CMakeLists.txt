@@ -4,8 +4,10 @@ add_library(FlowCenterlineBoundaries STATIC
   PlaneCut.cxx
   RimCleanup.cxx
   TriangleMesh.cxx
+  VesselEnds.cxx
+  VesselInput.cxx
 )
 target_include_directories(FlowCenterlineBoundaries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineBoundaries
-  PUBLIC FlowCenterlineCore FlowCenterlineSurface VTK::CommonCore VTK::CommonDataModel)
+  PUBLIC FlowCenterlineCore FlowCenterlineSurface FlowCenterlineSegmentation VTK::CommonCore VTK::CommonDataModel)
 set_target_properties(FlowCenterlineBoundaries PROPERTIES POSITION_INDEPENDENT_CODE ON)

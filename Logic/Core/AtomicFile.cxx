@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -86,6 +87,74 @@ void MakeDirectories(const std::string& path)
       break;
     }
     start = slash + 1;
+  }
+}
+
+void RemoveTree(const std::string& path)
+{
+  struct stat info;
+  if (lstat(path.c_str(), &info) != 0)
+  {
+    return;
+  }
+  if (S_ISDIR(info.st_mode))
+  {
+    if (DIR* folder = opendir(path.c_str()))
+    {
+      while (dirent* entry = readdir(folder))
+      {
+        const std::string name = entry->d_name;
+        if (name != "." && name != "..")
+        {
+          RemoveTree(path + "/" + name);
+        }
+      }
+      closedir(folder);
+    }
+    rmdir(path.c_str());
+  }
+  else
+  {
+    unlink(path.c_str());
+  }
+}
+
+void WriteOutputFolder(const std::string& folder, const std::function<void(const std::string&)>& write)
+{
+  struct stat info;
+  if (stat(folder.c_str(), &info) == 0)
+  {
+    if (!S_ISDIR(info.st_mode))
+    {
+      throw InputError(folder + ": exists and is not a folder");
+    }
+    write(folder);
+    return;
+  }
+  std::string trimmed = folder;
+  while (trimmed.size() > 1 && trimmed.back() == '/')
+  {
+    trimmed.pop_back();
+  }
+  const size_t slash = trimmed.find_last_of('/');
+  if (slash != std::string::npos && slash > 0)
+  {
+    MakeDirectories(trimmed.substr(0, slash));
+  }
+  const std::string temporary = trimmed + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(TemporaryCounter++);
+  try
+  {
+    MakeDirectories(temporary);
+    write(temporary);
+    if (std::rename(temporary.c_str(), trimmed.c_str()) != 0)
+    {
+      throw InputError(folder + ": could not be put in place: " + std::strerror(errno));
+    }
+  }
+  catch (...)
+  {
+    RemoveTree(temporary);
+    throw;
   }
 }
 

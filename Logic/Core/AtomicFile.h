@@ -5,6 +5,7 @@
 //   AtomicFile file("out/flow.vtu");
 //   writer->SetFileName(file.TemporaryPath().c_str()); writer->Write();
 //   file.Commit();   // renames into place; the destructor removes the temporary otherwise
+#include <functional>
 #include <string>
 
 namespace fc {
@@ -32,5 +33,14 @@ private:
 
 // Creates a folder and its parents; throws InputError naming it on failure.
 void MakeDirectories(const std::string& path);
+
+// Runs write(folder) so that a failure leaves no trace: when `folder` does not
+// exist yet, write() fills a temporary sibling folder that is renamed to
+// `folder` only on success (and removed on failure); when it exists, write()
+// works in it directly and must replace files atomically (AtomicFile).
+void WriteOutputFolder(const std::string& folder, const std::function<void(const std::string&)>& write);
+
+// Removes a folder and everything below it (no error when it is absent).
+void RemoveTree(const std::string& path);
 
 } // namespace fc

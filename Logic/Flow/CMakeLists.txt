@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED) # the momentum components and the two factors run on two threads
 add_library(FlowCenterlineFlow STATIC
   DualMeshOperators.cxx
   FlowBoundaryConditions.cxx
@@ -5,5 +6,5 @@ add_library(FlowCenterlineFlow STATIC
   FlowFieldWriter.cxx
 )
 target_include_directories(FlowCenterlineFlow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(FlowCenterlineFlow PUBLIC FlowCenterlineCore PRIVATE VTK::CommonDataModel VTK::IOXML)
+target_link_libraries(FlowCenterlineFlow PUBLIC FlowCenterlineCore PRIVATE VTK::CommonDataModel VTK::IOXML Threads::Threads)
 set_target_properties(FlowCenterlineFlow PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -9,10 +9,14 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <atomic>
+#include <future>
 #include <cmath>
+#include <exception>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace fc {
 
@@ -30,39 +34,77 @@ std::string Format(const char* format, double value)
   return buffer;
 }
 
-// Factorisation of the momentum operator, symmetric (Stokes) or not.
+// Runs work(0), work(1) here and work(2) on a second thread: the three
+// velocity components are independent solves with one shared factor, so the
+// result is the same, bit for bit, as solving them one after the other.
+template <class Work>
+void ForEachComponent(const Work& work)
+{
+  std::exception_ptr failure;
+  std::thread third([&] {
+    try
+    {
+      work(2);
+    }
+    catch (...)
+    {
+      failure = std::current_exception();
+    }
+  });
+  try
+  {
+    work(0);
+    work(1);
+  }
+  catch (...)
+  {
+    third.join();
+    throw;
+  }
+  third.join();
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+}
+
+using StokesFactor = Eigen::SimplicialLDLT<SparseMatrix>;
+
+// Solver of the momentum operator. Stokes: the factor of the symmetric
+// viscous operator, computed once. Navier-Stokes (Oseen, non-symmetric): a
+// sparse LU per Picard iteration; the Stokes factor as a BiCGSTAB
+// preconditioner needed ~100 iterations per solve at Re = 100 (measured),
+// slower than the LU.
 class MomentumSolver {
 public:
-  void Factor(const SparseMatrix& matrix, bool symmetric)
+  MomentumSolver(const StokesFactor& stokes)
+    : Stokes(stokes)
   {
-    this->Symmetric = symmetric;
-    if (symmetric)
+  }
+  void SetOseen(const SparseMatrix& oseen)
+  {
+    this->LU = std::make_unique<Eigen::SparseLU<SparseMatrix>>();
+    this->LU->analyzePattern(oseen);
+    this->LU->factorize(oseen);
+    if (this->LU->info() != Eigen::Success)
     {
-      this->Cholesky = std::make_unique<Eigen::SimplicialLDLT<SparseMatrix>>(matrix);
-      if (this->Cholesky->info() != Eigen::Success)
-      {
-        throw ComputeError("flow solver: the momentum matrix could not be factored (is the mesh connected?)");
-      }
-    }
-    else
-    {
-      this->LU = std::make_unique<Eigen::SparseLU<SparseMatrix>>();
-      this->LU->analyzePattern(matrix);
-      this->LU->factorize(matrix);
-      if (this->LU->info() != Eigen::Success)
-      {
-        throw ComputeError("flow solver: the momentum matrix could not be factored");
-      }
+      throw ComputeError("flow solver: the momentum matrix could not be factored");
     }
   }
+
   Field3 Solve(const Field3& rhs) const
   {
-    return this->Symmetric ? Field3(this->Cholesky->solve(rhs)) : Field3(this->LU->solve(rhs));
+    if (this->LU)
+    {
+      return this->LU->solve(rhs); // SparseLU solves several columns at once
+    }
+    Field3 solution(rhs.rows(), 3);
+    ForEachComponent([&](int c) { solution.col(c) = this->Stokes.solve(rhs.col(c)); });
+    return solution;
   }
 
 private:
-  bool Symmetric = true;
-  std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrix>> Cholesky;
+  const StokesFactor& Stokes;
   std::unique_ptr<Eigen::SparseLU<SparseMatrix>> LU;
 };
 
@@ -117,15 +159,65 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
 
   // Darcy part of the preconditioner: conductivity R^2 / (8 mu), R = 2 V / A_wall,
   // the pipe radius for which mean speed = conductivity * pressure gradient.
-  const double wallArea = mesh.BoundaryArea(WallId);
-  const double hydraulicRadius = wallArea > 0 ? 2 * mesh.Volume() / wallArea : roles.InletDiameter / 2;
-  SparseMatrix darcy = laplacian * (hydraulicRadius * hydraulicRadius / (8 * mu));
+  // SIMPLE replaces it by its pressure-correction operator, a Laplacian of
+  // d = V_i / a_ii (a the momentum diagonal), averaged over each tetrahedron.
+  const bool simple = parameters.LinearScheme == FlowParameters::Solver::Simple;
+  SparseMatrix darcy;
+  if (simple)
+  {
+    std::vector<double> d(ops.NumberOfTetrahedra());
+    const Eigen::VectorXd diagonal = laplacian.diagonal();
+    for (int t = 0; t < ops.NumberOfTetrahedra(); ++t)
+    {
+      double sum = 0;
+      for (int k : ops.Tetrahedron(t))
+      {
+        sum += ops.ControlVolumes()[k] / (mu * diagonal[k]);
+      }
+      d[t] = sum / 4;
+    }
+    darcy = ops.Laplacian(&d);
+  }
+  else
+  {
+    const double wallArea = mesh.BoundaryArea(WallId);
+    const double hydraulicRadius = wallArea > 0 ? 2 * mesh.Volume() / wallArea : roles.InletDiameter / 2;
+    darcy = laplacian * (hydraulicRadius * hydraulicRadius / (8 * mu));
+  }
   ImposeIdentityRows(darcy, roles.Outlet);
-  Eigen::SimplicialLDLT<SparseMatrix> darcySolver(darcy);
+
+  // The Stokes momentum operator, with the prescribed velocities lifted into
+  // the right-hand side and their rows fixed. Its factor and the Darcy
+  // factor are independent: compute them on two threads.
+  SparseMatrix stokesMatrix = mu * laplacian;
+  const Field3 stokesLifting = [&] {
+    Field3 lifting = -(stokesMatrix * roles.Velocity);
+    ZeroRows(lifting, roles.Dirichlet);
+    return lifting;
+  }();
+  ImposeIdentityRows(stokesMatrix, roles.Dirichlet);
+  // The fixed rows and columns are identity rows with explicit zeros; drop
+  // the zeros, or the ordering treats the wall points as coupled and the
+  // factors fill in through them.
+  stokesMatrix.prune(0.0);
+  darcy.prune(0.0);
+  progress.Report(StageName, 0.0, "factoring");
+  StokesFactor darcySolver;
+  StokesFactor stokes;
+  {
+    auto darcyFactor = std::async(std::launch::async, [&] { darcySolver.compute(darcy); });
+    stokes.compute(stokesMatrix);
+    darcyFactor.get();
+  }
+  if (stokes.info() != Eigen::Success)
+  {
+    throw ComputeError("flow solver: the momentum matrix could not be factored (is the mesh connected?)");
+  }
   if (darcySolver.info() != Eigen::Success)
   {
     throw ComputeError("flow solver: the pressure preconditioner could not be factored (is the mesh connected?)");
   }
+  progress.Check();
   const Eigen::VectorXd controlVolumes = ops.ControlVolumes();
   auto precondition = [&](const Eigen::VectorXd& r) {
     Eigen::VectorXd fixedFree = r;
@@ -147,22 +239,23 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
 
   Field3 velocity = roles.Velocity;
   Eigen::VectorXd pressure = Eigen::VectorXd::Zero(n);
-  MomentumSolver momentum;
+  MomentumSolver momentum(stokes);
   const int outerLimit = navierStokes ? parameters.MaxIterations : 1;
   bool converged = false;
 
   for (int outer = 0; outer < outerLimit && !converged; ++outer)
   {
-    SparseMatrix operatorMatrix = mu * laplacian;
+    SparseMatrix oseen;
+    Field3 lifting = stokesLifting;
     if (navierStokes)
     {
-      operatorMatrix += ConvectionMatrix(ops, laplacian, velocity, convectiveDensity, mu);
+      oseen = mu * laplacian + ConvectionMatrix(ops, laplacian, velocity, convectiveDensity, mu);
+      lifting = -(oseen * roles.Velocity);
+      ZeroRows(lifting, roles.Dirichlet);
+      ImposeIdentityRows(oseen, roles.Dirichlet);
+      oseen.prune(0.0);
+      momentum.SetOseen(oseen);
     }
-    // Lift the prescribed velocities into the right-hand side, then fix them.
-    Field3 lifting = -(operatorMatrix * roles.Velocity);
-    ZeroRows(lifting, roles.Dirichlet);
-    ImposeIdentityRows(operatorMatrix, roles.Dirichlet);
-    momentum.Factor(operatorMatrix, !navierStokes);
     progress.Check();
 
     auto solveVelocity = [&](const Eigen::VectorXd& p, const Field3* source) {
@@ -182,6 +275,7 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
     auto monitor = [&](int iteration, double residual) {
       if (iteration % 5 == 0)
       {
+        progress.Check();
         const double fraction = navierStokes ? double(outer) / outerLimit : std::min(0.99, iteration / 200.0);
         progress.Report(StageName, fraction,
           (navierStokes ? "Picard " + std::to_string(outer + 1) + ", " : std::string()) + "iteration " +
@@ -189,7 +283,10 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
       }
     };
     Eigen::VectorXd nextPressure = pressure;
-    const KrylovResult krylov = navierStokes
+    const KrylovResult krylov = simple
+      ? SimplePressureCorrection(applySchur, precondition, rhs, nextPressure, parameters.LinearTolerance,
+          parameters.MaxLinearIterations, monitor)
+      : navierStokes
       ? PreconditionedBiCGStab(applySchur, precondition, rhs, nextPressure, parameters.LinearTolerance,
           parameters.MaxLinearIterations, monitor)
       : PreconditionedConjugateGradient(applySchur, precondition, rhs, nextPressure, parameters.LinearTolerance,
@@ -229,7 +326,7 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
       field.ResidualHistory.push_back(relative);
       progress.Report(StageName, double(outer + 1) / outerLimit,
         "Picard " + std::to_string(outer + 1) + ": pressure change " + Format("%.2e", change) + ", residual " +
-          Format("%.2e", relative));
+          Format("%.2e", relative) + ", " + std::to_string(krylov.Iterations) + " pressure iterations");
       if (!std::isfinite(relative) || relative > 1e6)
       {
         throw ComputeError("flow solver diverged at Picard iteration " + std::to_string(outer + 1) +

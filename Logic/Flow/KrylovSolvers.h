@@ -116,4 +116,54 @@ KrylovResult PreconditionedBiCGStab(const Operator& apply, const Preconditioner&
   return result;
 }
 
+// SIMPLE pressure correction in pressure space, with exact momentum solves:
+// each iteration solves the pressure-correction equation z = M^-1 r (M the
+// SIMPLE operator, a Laplacian of d = V / a_P), corrects the pressure by
+// alpha z and the velocity by the exact momentum response to it, with the
+// relaxation factor alpha chosen to minimise the continuity residual (no
+// hand-tuned under-relaxation). apply is the Schur operator (the continuity
+// residual's response to a pressure change). Converges to the coupled
+// solution, at a rate set by how far M is from the Schur complement.
+template <class Operator, class Preconditioner, class Monitor>
+KrylovResult SimplePressureCorrection(const Operator& apply, const Preconditioner& correct,
+  const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations, const Monitor& monitor)
+{
+  KrylovResult result;
+  const double bNorm = b.norm();
+  if (bNorm == 0)
+  {
+    x.setZero();
+    result.Converged = true;
+    return result;
+  }
+  Eigen::VectorXd r = b - apply(x);
+  for (result.Iterations = 0; result.Iterations < maxIterations; ++result.Iterations)
+  {
+    result.RelativeResidual = r.norm() / bNorm;
+    monitor(result.Iterations, result.RelativeResidual);
+    if (!std::isfinite(result.RelativeResidual))
+    {
+      return result;
+    }
+    if (result.RelativeResidual < tolerance)
+    {
+      result.Converged = true;
+      return result;
+    }
+    const Eigen::VectorXd z = correct(r);
+    const Eigen::VectorXd q = apply(z);
+    const double qq = q.dot(q);
+    if (!(qq > 0))
+    {
+      return result;
+    }
+    const double alpha = r.dot(q) / qq;
+    x += alpha * z;
+    r -= alpha * q;
+  }
+  result.RelativeResidual = r.norm() / bNorm;
+  result.Converged = result.RelativeResidual < tolerance;
+  return result;
+}
+
 } // namespace fc

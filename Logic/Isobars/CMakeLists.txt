@@ -2,6 +2,7 @@
 add_library(FlowCenterlineIsobars STATIC
   IsobarLevels.cxx
   IsobarPolyData.cxx
+  IsobarTopology.cxx
   MarchingTetrahedra.cxx
   PressureSampleTetrahedralization.cxx
   TetMeshLocator.cxx

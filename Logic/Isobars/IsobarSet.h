@@ -17,6 +17,15 @@ struct IsobarPiece {
   double EquivalentRadius = 0;         // sqrt(Area / pi)
   Eigen::Vector3d Normal = Eigen::Vector3d::Zero(); // area-weighted unit normal, downstream (along -grad p)
   bool Closed = false;                 // no boundary edge: a bubble around a local extremum, not a cross-section
+  // |sum of triangle area vectors| / Area: 1 for a flat piece, less for one
+  // that bends around a flow divider or spans two lumens.
+  double Flatness = 1;
+  // The piece separates the inlet from an outlet: its high side reaches the
+  // inlet cap through pressures >= its level and its low side reaches an
+  // outlet cap through pressures below it. Caps on the wall around a local
+  // pressure extremum (stagnation at a flow divider, wall noise) do not,
+  // and neither does a piece cut by a cap (one touching a cap tetrahedron).
+  bool CrossSection = true;
   int FirstTriangle = 0;               // triangles [FirstTriangle, FirstTriangle + NumberOfTriangles) of IsobarSet
   int NumberOfTriangles = 0;
 };

@@ -1,4 +1,7 @@
 #include "MarchingTetrahedra.h"
+#include "DisjointSets.h"
+
+#include "IsobarTopology.h"
 
 #include "Errors.h"
 
@@ -14,28 +17,6 @@ namespace fc {
 
 namespace {
 
-// Union-find over isobar vertices with path halving.
-struct DisjointSets {
-  std::vector<int> Parent;
-  int Find(int i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
 
 struct RawTriangle {
   std::array<int, 3> Vertices;
@@ -177,9 +158,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
 
   // Connected pieces of each level (vertex ids never cross levels).
   const int numberOfVertices = static_cast<int>(result.Points.size());
-  DisjointSets sets;
-  sets.Parent.resize(numberOfVertices);
-  std::iota(sets.Parent.begin(), sets.Parent.end(), 0);
+  DisjointSets sets(numberOfVertices);
   for (const RawTriangle& triangle : triangles)
   {
     sets.Join(triangle.Vertices[0], triangle.Vertices[1]);
@@ -294,7 +273,10 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     piece.AreaCentroid = area > 0 ? Eigen::Vector3d(weighted / area) : piece.MeanTriangleCenter;
     const double normalLength = normal.norm();
     piece.Normal = normalLength > 0 ? Eigen::Vector3d(normal / normalLength) : Eigen::Vector3d::Zero();
+    piece.Flatness = area > 0 ? normalLength / area : 1;
   }
+  progress.Check();
+  MarkCrossSections(result, mesh, pressure);
   return result;
 }
 

@@ -57,18 +57,9 @@ double AngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / Pi;
 }
 
-double JunctionRadius(const CenterlineBranch& parent)
-{
-  for (const std::vector<double>* values : { &parent.EquivalentRadius, &parent.Radius })
-  {
-    if (values->size() == parent.Points.size() && !values->empty() && std::isfinite(values->back()) &&
-      values->back() > 0)
-    {
-      return values->back();
-    }
-  }
-  return BranchScaleRadius(parent);
-}
+// The parent's typical radius: its radius at the junction itself is not a
+// lumen radius (the cross-section there spans both daughters).
+double JunctionRadius(const CenterlineBranch& parent);
 } // namespace
 
 double BranchScaleRadius(const CenterlineBranch& branch)
@@ -83,6 +74,13 @@ double BranchScaleRadius(const CenterlineBranch& branch)
   }
   return std::max(1e-3, 0.05 * branch.Length());
 }
+
+namespace {
+double JunctionRadius(const CenterlineBranch& parent)
+{
+  return BranchScaleRadius(parent);
+}
+} // namespace
 
 Eigen::Vector3d PointAtArcLength(const std::vector<Eigen::Vector3d>& points, double arcLength)
 {
@@ -199,15 +197,23 @@ std::vector<BifurcationMeasurements> MeasureBifurcations(const CenterlineResult&
     b.Point = parent.Points.back();
     b.DirectionDistance = options.BifurcationDirectionRadii * JunctionRadius(parent);
     const double parentLength = parent.Length();
+    // Directions are chords from one to two direction distances away from the
+    // junction: the centerline bends between the branches right at the
+    // junction, where the cross-section spans both daughters.
+    const double parentFar = std::max(0.0, parentLength - 2 * b.DirectionDistance);
+    const double parentNear = std::max(parentFar, parentLength - b.DirectionDistance);
     Eigen::Vector3d parentDirection =
-      b.Point - PointAtArcLength(parent.Points, std::max(0.0, parentLength - b.DirectionDistance));
+      PointAtArcLength(parent.Points, parentNear) - PointAtArcLength(parent.Points, parentFar);
     parentDirection = parentDirection.norm() > 0 ? parentDirection.normalized() : Eigen::Vector3d::Zero();
 
     std::vector<Eigen::Vector3d> daughterDirections;
     for (int id : b.DaughterBranchIds)
     {
       const std::vector<Eigen::Vector3d>& points = result.Branches[id].Points;
-      Eigen::Vector3d direction = PointAtArcLength(points, b.DirectionDistance) - points.front();
+      const double length = result.Branches[id].Length();
+      const double far = std::min(length, 2 * b.DirectionDistance);
+      const double near = std::min(b.DirectionDistance, 0.5 * far);
+      Eigen::Vector3d direction = PointAtArcLength(points, far) - PointAtArcLength(points, near);
       daughterDirections.push_back(direction.norm() > 0 ? direction.normalized() : Eigen::Vector3d::Zero());
       b.DaughterParentAngles.push_back(
         parentDirection.norm() > 0 && direction.norm() > 0 ? AngleDegrees(parentDirection, direction) : NaN);

@@ -13,11 +13,17 @@ struct MeasurementOptions {
   // Curvature and torsion are fitted over +/- WindowRadiusFactor * (median
   // radius of the branch) of arc length around each point.
   double WindowRadiusFactor = 1.0;
-  // Bifurcation directions are taken over this many junction radii.
+  // Bifurcation directions: chords from this many (parent median) radii to
+  // twice as many away from the junction.
   double BifurcationDirectionRadii = 1.5;
   // Stenosis reference windows: from Near to Far radii beyond the narrowing.
   double StenosisReferenceNearRadii = 2.0;
   double StenosisReferenceFarRadii = 4.0;
+  // Stenosis search: arc length skipped around each junction of a path (in
+  // radii of the branch on that side: the cross-section is not a lumen there,
+  // and the calibre steps) and at the path ends (in radii of the path: caps).
+  double StenosisJunctionExclusionRadii = 2.0;
+  double StenosisEndExclusionRadii = 1.5;
 };
 
 struct BranchMeasurements {
@@ -54,7 +60,7 @@ struct BifurcationMeasurements {
   int ParentBranchId = -1;
   std::vector<int> DaughterBranchIds;
   Eigen::Vector3d Point = Eigen::Vector3d::Zero(); // last point of the parent branch
-  double DirectionDistance = 0;     // mm along each branch used for its direction
+  double DirectionDistance = 0;     // mm: directions are chords from 1 to 2 x this from the junction
   // Per daughter: angle (degrees) between the parent's downstream direction
   // and the daughter's direction; 0 means the daughter continues straight on.
   std::vector<double> DaughterParentAngles;

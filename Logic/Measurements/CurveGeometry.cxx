@@ -12,7 +12,7 @@ constexpr int MinimumSamplesPerFit = 7;
 // Below this turning angle over the window the osculating plane, and so the
 // torsion, is undefined; report 0 rather than amplified noise.
 constexpr double MinimumTurningAngle = 1e-3;
-constexpr double TorsionWindowFactor = 2.0;
+constexpr double TorsionWindowFactor = 2.5;
 } // namespace
 
 std::vector<double> CumulativeArcLength(const std::vector<Eigen::Vector3d>& points)

@@ -7,9 +7,12 @@ add_library(FlowCenterlineOutput STATIC
   MeasurementsCsv.cxx
   Summary.cxx
   CenterlineOutputs.cxx
+  CenterlineReader.cxx
+  PathExport.cxx
+  IsobarOutput.cxx
 )
 target_include_directories(FlowCenterlineOutput PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineOutput
-  PUBLIC FlowCenterlineCore FlowCenterlineMeasurements VTK::CommonCore VTK::CommonDataModel
+  PUBLIC FlowCenterlineCore FlowCenterlineMeasurements FlowCenterlineIsobars VTK::CommonCore VTK::CommonDataModel
   PRIVATE VTK::IOXML)
 set_target_properties(FlowCenterlineOutput PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -36,7 +36,7 @@ JsonValue Stenosis(const StenosisMeasurement& s)
   JsonValue stenosis = JsonValue::MakeObject();
   stenosis.Set("valid", s.Valid);
   stenosis.Set("radius_array", s.RadiusArrayName);
-  stenosis.Set("definition", "100 * (1 - r_min / r_ref), r_ref = mean of the radius proximal and distal to the narrowest point");
+  stenosis.Set("definition", StenosisDefinition);
   stenosis.Set("percent_diameter_reduction", s.Valid ? JsonValue(s.PercentDiameterReduction) : JsonValue());
   stenosis.Set("minimum_radius_mm", s.Valid ? JsonValue(s.MinimumRadius) : JsonValue());
   stenosis.Set("reference_radius_mm", s.Valid ? JsonValue(s.ReferenceRadius) : JsonValue());

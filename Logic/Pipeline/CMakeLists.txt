@@ -1,9 +1,10 @@
 add_library(FlowCenterlinePipeline STATIC
   FlowCenterlinePipeline.cxx
+  MemoryGuard.cxx
 )
 target_include_directories(FlowCenterlinePipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlinePipeline PUBLIC
-  FlowCenterlineCore FlowCenterlineSurface FlowCenterlineBoundaries FlowCenterlineMesh FlowCenterlineFlow
+  FlowCenterlineCore FlowCenterlineSegmentation FlowCenterlineSurface FlowCenterlineBoundaries FlowCenterlineMesh FlowCenterlineFlow
   FlowCenterlineIsobars FlowCenterlineTree FlowCenterlineSpline FlowCenterlineMeasurements FlowCenterlineOutput
   FlowCenterlinePhantoms)
 set_target_properties(FlowCenterlinePipeline PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,6 +4,7 @@
 #include "FlowSolver.h"
 #include "InscribedRadius.h"
 #include "LumenMesher.h"
+#include "MemoryGuard.h"
 
 #include <vtkPolyData.h>
 
@@ -56,6 +57,8 @@ void FlowCenterlinePipeline::RunFlowStages(
     result.Capped = CutAndCapBoundaries(surface, parameters.Endpoints, this->StageProgress(0, BoundariesEnd * share));
   });
   TimeStage(result, "mesh", [&] {
+    // Refuse a mesh that would not fit in memory before TetGen allocates it.
+    MemoryGuard::CheckOrThrow(result.Capped, parameters.Mesh, MemoryGuard::LimitBytes());
     result.Mesh = MeshLumen(result.Capped, parameters.Mesh, this->StageProgress(BoundariesEnd * share, MeshEnd * share));
   });
   TimeStage(result, "flow", [&] {

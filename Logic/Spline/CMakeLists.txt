@@ -3,6 +3,7 @@
 add_library(FlowCenterlineSpline STATIC
   CatmullRomSpline.cxx
   CenterlineExtraction.cxx
+  LumenCheck.cxx
 )
 target_include_directories(FlowCenterlineSpline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineSpline PUBLIC FlowCenterlineCore FlowCenterlineIsobars FlowCenterlineTree)

@@ -88,9 +88,9 @@ namespace {
 
 CenterlineTree TreeForLevels(const TetMesh& mesh, const std::vector<double>& pressure, const std::vector<double>& levels,
   const std::vector<double>& highest, const std::vector<double>& mean, const CenterlineParameters& parameters,
-  const Progress& progress)
+  const Progress& progress, IsobarSet& isobars)
 {
-  const IsobarSet isobars = ExtractIsobars(mesh, pressure, levels, progress);
+  isobars = ExtractIsobars(mesh, pressure, levels, progress);
   return BuildCenterlineTree(isobars, mesh.Boundaries, highest, mean, parameters.Tree, &mesh, &pressure);
 }
 
@@ -99,6 +99,13 @@ CenterlineTree TreeForLevels(const TetMesh& mesh, const std::vector<double>& pre
 CenterlineResult ExtractCenterline(const TetMesh& lumen, const std::vector<double>& pressure,
   const CenterlineParameters& parameters, const Progress& progress)
 {
+  return ExtractCenterlineDetails(lumen, pressure, parameters, progress).Centerline;
+}
+
+CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& lumen, const std::vector<double>& pressure,
+  const CenterlineParameters& parameters, const Progress& progress)
+{
+  CenterlineExtractionDetails details;
   ValidateCenterlineParameters(parameters);
   if (static_cast<int>(pressure.size()) != lumen.NumberOfPoints())
   {
@@ -146,20 +153,21 @@ CenterlineResult ExtractCenterline(const TetMesh& lumen, const std::vector<doubl
   }
 
   const int n = parameters.NumberOfLevels > 0 ? parameters.NumberOfLevels : DefaultNumberOfLevels(lumen);
-  CenterlineTree tree = TreeForLevels(mesh, pressure, UniformPressureLevels(pmin, pmax, n), highest, mean, parameters, progress);
+  CenterlineTree& tree = details.Tree;
+  tree = TreeForLevels(mesh, pressure, UniformPressureLevels(pmin, pmax, n), highest, mean, parameters, progress, details.Isobars);
   if (parameters.Placement == LevelPlacement::ArcLength)
   {
     progress.Report("Extracting isobars", 0.5, "arc-length levels");
     const std::vector<double> levels = ArcLengthPressureLevels(tree, parameters.ArcLengthStepFactor, pmin, pmax);
     if (levels.size() >= 2)
     {
-      tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress);
+      tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress, details.Isobars);
     }
   }
   progress.Report("Fitting splines", 0.9);
-  CenterlineResult result = TreeToCenterline(tree, lumen.Boundaries, parameters.Spline);
+  details.Centerline = TreeToCenterline(tree, lumen.Boundaries, parameters.Spline);
   progress.Report("Fitting splines", 1.0);
-  return result;
+  return details;
 }
 
 } // namespace fc

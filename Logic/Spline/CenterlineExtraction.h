@@ -4,6 +4,7 @@
 #include "CatmullRomSpline.h"
 #include "CenterlineResult.h"
 #include "CenterlineTree.h"
+#include "IsobarSet.h"
 #include "Progress.h"
 #include "TetMesh.h"
 #include "TreeParameters.h"
@@ -25,7 +26,7 @@ struct CenterlineParameters {
   // levels leave wide segments with few centers and crowd stenoses.
   LevelPlacement Placement = LevelPlacement::ArcLength;
   // Arc-length placement: one level every ArcLengthStepFactor x local radius.
-  double ArcLengthStepFactor = 0.5;
+  double ArcLengthStepFactor = 0.25;
   // The paper's variant: march on a Delaunay tetrahedralization of the
   // pressure samples with slivers (q <= MinimumTetrahedronQuality) and
   // tetrahedra outside the lumen removed, instead of the lumen mesh itself.
@@ -50,6 +51,16 @@ CenterlineResult TreeToCenterline(const CenterlineTree& tree, const BoundaryList
 // boundary pressures). Throws fc::InputError for bad input or parameters,
 // fc::ComputeError when an outlet cannot be reached, fc::Cancelled.
 CenterlineResult ExtractCenterline(const TetMesh& mesh, const std::vector<double>& pressure,
+  const CenterlineParameters& parameters, const Progress& progress = Progress());
+
+// ExtractCenterline with its intermediate products, for diagnostics and
+// tests: the isobars of the final level set and the optimised tree.
+struct CenterlineExtractionDetails {
+  IsobarSet Isobars;
+  CenterlineTree Tree;
+  CenterlineResult Centerline;
+};
+CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& mesh, const std::vector<double>& pressure,
   const CenterlineParameters& parameters, const Progress& progress = Progress());
 
 } // namespace fc

@@ -1,4 +1,5 @@
 #include "TreeBuilding.h"
+#include "DisjointSets.h"
 
 #include "Errors.h"
 
@@ -27,31 +28,18 @@ void ValidateTreeParameters(const TreeParameters& p)
     "the outlet reach factor must be in (0, 100], got " + std::to_string(p.OutletReachFactor));
   require(std::isfinite(p.ThinningAngleDegrees) && p.ThinningAngleDegrees > 0 && p.ThinningAngleDegrees <= 180,
     "the thinning angle Thres1 must be in (0, 180] degrees, got " + std::to_string(p.ThinningAngleDegrees));
+  require(std::isfinite(p.JunctionBackoffFactor) && p.JunctionBackoffFactor >= 0 && p.JunctionBackoffFactor <= 10,
+    "the junction back-off factor must be in [0, 10] radii, got " + std::to_string(p.JunctionBackoffFactor));
+  require(std::isfinite(p.JunctionMergeFactor) && p.JunctionMergeFactor >= 0 && p.JunctionMergeFactor <= 10,
+    "the junction merge factor must be in [0, 10] radii, got " + std::to_string(p.JunctionMergeFactor));
+  require(p.SmoothingIterations >= 0 && p.SmoothingIterations <= 100,
+    "the number of smoothing iterations must be in [0, 100], got " + std::to_string(p.SmoothingIterations));
   require(std::isfinite(p.ThinningDistanceFactor) && p.ThinningDistanceFactor >= 0 && p.ThinningDistanceFactor < 10,
     "the thinning distance factor (Thres2 / radius) must be in [0, 10), got " + std::to_string(p.ThinningDistanceFactor));
 }
 
 namespace {
 
-struct DisjointSets {
-  std::vector<int> Parent;
-  explicit DisjointSets(size_t n) : Parent(n) { std::iota(this->Parent.begin(), this->Parent.end(), 0); }
-  int Find(int i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b) this->Parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 // Components of each slab between consecutive levels: slab s holds the
 // pressures in [L(s-1), L(s)). A tetrahedron covers a contiguous slab range
@@ -146,7 +134,8 @@ CenterlineTree BuildIsobarTree(const IsobarSet& isobars, const BoundaryList& bou
   for (size_t p = 0; p < isobars.Pieces.size(); ++p)
   {
     const IsobarPiece& piece = isobars.Pieces[p];
-    if ((parameters.IgnoreClosedPieces && piece.Closed) || !(piece.Area > 0))
+    if ((parameters.IgnoreClosedPieces && piece.Closed) || (parameters.IgnoreNonCrossSections && !piece.CrossSection) ||
+      !(piece.Area > 0))
     {
       continue;
     }
@@ -385,6 +374,103 @@ void ConnectToCaps(CenterlineTree& tree, const BoundaryList& boundaries, const s
   }
 }
 
+void BackOffJunctions(CenterlineTree& tree, const TreeParameters& parameters)
+{
+  ValidateTreeParameters(parameters);
+  if (tree.Root < 0) return;
+  std::vector<char> keep(tree.Nodes.size(), 1);
+  bool changed = false;
+  // Merge splits that follow each other closely, walking down from the root.
+  if (parameters.JunctionMergeFactor > 0)
+  {
+    std::vector<int> stack{ tree.Root };
+    while (!stack.empty())
+    {
+      const int s = stack.back();
+      stack.pop_back();
+      if (tree.Nodes[s].Children.size() >= 2)
+      {
+        const double reach = parameters.JunctionMergeFactor * tree.Nodes[s].Radius;
+        bool merged = true;
+        while (merged)
+        {
+          merged = false;
+          const std::vector<int> children = tree.Nodes[s].Children;
+          for (int c : children)
+          {
+            // Follow the single-child chain from c to the next split.
+            double length = (tree.Nodes[c].Position - tree.Nodes[s].Position).norm();
+            int n = c;
+            std::vector<int> chain{ c };
+            while (tree.Nodes[n].Children.size() == 1 && length <= reach)
+            {
+              const int next = tree.Nodes[n].Children.front();
+              length += (tree.Nodes[next].Position - tree.Nodes[n].Position).norm();
+              n = next;
+              chain.push_back(n);
+            }
+            if (tree.Nodes[n].Children.size() < 2 || length > reach || tree.Nodes[n].Piece < 0) continue;
+            // n is a close split: its daughters become s's, the chain goes.
+            std::vector<int>& sc = tree.Nodes[s].Children;
+            sc.erase(std::find(sc.begin(), sc.end(), c));
+            for (int d : tree.Nodes[n].Children)
+            {
+              sc.push_back(d);
+              tree.Nodes[d].Parent = s;
+            }
+            for (int k : chain)
+            {
+              keep[k] = 0;
+              tree.Nodes[k].Children.clear();
+            }
+            changed = merged = true;
+            break;
+          }
+        }
+      }
+      for (int c : tree.Nodes[s].Children) stack.push_back(c);
+    }
+  }
+  if (!(parameters.JunctionBackoffFactor > 0))
+  {
+    if (changed) tree.Compact(keep);
+    return;
+  }
+  for (size_t s = 0; s < tree.Nodes.size(); ++s)
+  {
+    if (tree.Nodes[s].Children.size() < 2 || !keep[s]) continue;
+    const std::vector<int> daughters = tree.Nodes[s].Children;
+    auto tooClose = [&](int a) {
+      const CenterlineTreeNode& node = tree.Nodes[a];
+      for (int d : daughters)
+      {
+        if ((node.Position - tree.Nodes[d].Position).norm() < parameters.JunctionBackoffFactor * node.Radius) return true;
+      }
+      return false;
+    };
+    // The split node itself, then its single-child ancestors.
+    int junction = static_cast<int>(s);
+    while (junction != tree.Root && tree.Nodes[junction].Piece >= 0 && tooClose(junction))
+    {
+      const int parent = tree.Nodes[junction].Parent;
+      if (parent < 0 || tree.Nodes[parent].Piece < 0 || parent == tree.Root ||
+        (tree.Nodes[parent].Children.size() != 1 && junction != static_cast<int>(s)))
+      {
+        break;
+      }
+      if (tree.Nodes[parent].Children.size() != 1) break;
+      junction = parent;
+    }
+    if (junction == static_cast<int>(s)) continue;
+    // Drop the chain below the junction and hang the daughters on it.
+    for (int n = static_cast<int>(s); n != junction; n = tree.Nodes[n].Parent) keep[n] = 0;
+    tree.Nodes[junction].Children = daughters;
+    for (int d : daughters) tree.Nodes[d].Parent = junction;
+    changed = true;
+  }
+  if (changed) tree.Compact(keep);
+}
+
 void ThinTree(CenterlineTree& tree, const TreeParameters& parameters)
 {
   ValidateTreeParameters(parameters);
@@ -442,6 +528,36 @@ void ThinTree(CenterlineTree& tree, const TreeParameters& parameters)
   tree.Compact(keep);
 }
 
+void SmoothTree(CenterlineTree& tree, const TreeParameters& parameters)
+{
+  ValidateTreeParameters(parameters);
+  if (tree.Root < 0 || parameters.SmoothingIterations == 0) return;
+  const std::vector<TreeBranch> branches = SplitIntoBranches(tree);
+  // Taubin's lambda|mu pair: a shrinking (1 2 1) / 4 pass, then an inflating
+  // one. Alternating noise goes, smooth bends keep their radius (plain
+  // averaging pulls a bend of radius 4 R inward by about 0.6 % of R a pass).
+  const double factors[2] = { 0.5, -0.53 };
+  for (int iteration = 0; iteration < parameters.SmoothingIterations; ++iteration)
+  {
+    for (const double factor : factors)
+    {
+      for (const TreeBranch& branch : branches)
+      {
+        const std::vector<int>& chain = branch.Nodes;
+        if (chain.size() < 3) continue;
+        std::vector<Eigen::Vector3d> smoothed(chain.size());
+        for (size_t i = 1; i + 1 < chain.size(); ++i)
+        {
+          const Eigen::Vector3d& p = tree.Nodes[chain[i]].Position;
+          const Eigen::Vector3d mid = 0.5 * (tree.Nodes[chain[i - 1]].Position + tree.Nodes[chain[i + 1]].Position);
+          smoothed[i] = p + factor * (mid - p);
+        }
+        for (size_t i = 1; i + 1 < chain.size(); ++i) tree.Nodes[chain[i]].Position = smoothed[i];
+      }
+    }
+  }
+}
+
 CenterlineTree BuildCenterlineTree(const IsobarSet& isobars, const BoundaryList& boundaries,
   const std::vector<double>& boundaryPressure, const std::vector<double>& boundaryMeanPressure,
   const TreeParameters& parameters, const TetMesh* mesh, const std::vector<double>* pressure)
@@ -452,7 +568,9 @@ CenterlineTree BuildCenterlineTree(const IsobarSet& isobars, const BoundaryList&
   {
     ConnectToCaps(tree, boundaries, boundaryMeanPressure);
   }
+  BackOffJunctions(tree, parameters);
   ThinTree(tree, parameters);
+  SmoothTree(tree, parameters);
   return tree;
 }
 

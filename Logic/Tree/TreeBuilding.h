@@ -35,7 +35,17 @@ void ConnectToCaps(CenterlineTree& tree, const BoundaryList& boundaries, const s
 // branch point.
 void ThinTree(CenterlineTree& tree, const TreeParameters& parameters);
 
-// All of the above in order.
+// Moves each split node upstream past the nodes within
+// parameters.JunctionBackoffFactor x their radius of a daughter's first node
+// (see TreeParameters); never past the root, a cap node or another split.
+void BackOffJunctions(CenterlineTree& tree, const TreeParameters& parameters);
+
+// parameters.SmoothingIterations Taubin lambda|mu passes (0.5, -0.53) over
+// the positions of each branch's inner nodes: noise out, no shrinking.
+void SmoothTree(CenterlineTree& tree, const TreeParameters& parameters);
+
+// All of the above in order (back-off after ConnectToCaps, before ThinTree;
+// SmoothTree last).
 CenterlineTree BuildCenterlineTree(const IsobarSet& isobars, const BoundaryList& boundaries,
   const std::vector<double>& boundaryPressure, const std::vector<double>& boundaryMeanPressure,
   const TreeParameters& parameters, const TetMesh* mesh = nullptr, const std::vector<double>* pressure = nullptr);

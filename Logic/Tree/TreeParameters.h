@@ -27,8 +27,27 @@ struct TreeParameters {
   // dist(p(i-1), p(i)). 180 degrees / 0 disable the rules.
   double ThinningAngleDegrees = 75;
   double ThinningDistanceFactor = 0.25;
+  // Taubin smoothing passes (lambda 0.5, mu -0.53) over the inner nodes of
+  // each branch (ends and branch points stay): a rough wall moves each piece
+  // center independently, and the spline passes through every node.
+  int SmoothingIterations = 1;
   // Closed pieces (bubbles around a local pressure extremum) are no cross-sections.
   bool IgnoreClosedPieces = true;
+  // Pieces that separate no inlet from an outlet (IsobarPiece::CrossSection:
+  // caps on the wall around the stagnation point of a flow divider, or
+  // around pressure bumps next to the wall) are no cross-sections either.
+  bool IgnoreNonCrossSections = true;
+  // The last pieces of a parent before a split bend toward both daughters
+  // and span the start of each: their centers lie toward the flow divider.
+  // Walking up from each split, a node closer than JunctionBackoffFactor x
+  // its radius to the first node of a daughter is dropped, and the daughters
+  // join the first node that is not: the branch point (one per split).
+  // 0 keeps the split where the isobars put it.
+  double JunctionBackoffFactor = 1.3;
+  // Two splits closer than JunctionMergeFactor x the upstream split's radius
+  // (along the tree) are one split with more daughters: a trifurcation
+  // reaches the isobars as two bifurcations one or two levels apart.
+  double JunctionMergeFactor = 1.5;
 };
 
 // Throws fc::InputError naming the first parameter out of range.

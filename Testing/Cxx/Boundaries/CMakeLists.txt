@@ -5,3 +5,21 @@ flowcenterline_add_test(CapTriangulatorTest SOURCES CapTriangulatorTest.cxx LIBR
 flowcenterline_add_test(BoundaryCutterTubeTest SOURCES BoundaryCutterTubeTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(BoundaryCutterErrorsTest SOURCES BoundaryCutterErrorsTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(BoundaryCutterAortaTest SOURCES BoundaryCutterAortaTest.cxx LIBRARIES ${libraries})
+
+# Inputs without clicked endpoints: open rims, ModelFaceID caps, vessel tips,
+# labelmaps; end to end through the pipeline.
+flowcenterline_add_test(VesselEndsTest SOURCES VesselEndsTest.cxx
+  LIBRARIES ${libraries} FlowCenterlinePhantoms FlowCenterlineOutput)
+flowcenterline_add_test(AortaInputsTest SOURCES AortaInputsTest.cxx LIBRARIES ${libraries})
+flowcenterline_add_test(AortaSegmentationPipelineTest SOURCES AortaSegmentationPipelineTest.cxx
+  LIBRARIES FlowCenterlinePipeline)
+# Phantoms voxelized at 0.1, 0.2 and 0.3 R: centerline within 3, 5 and 8 % of R.
+flowcenterline_add_test(VoxelizedPhantom01RTest SOURCES VoxelizedPhantomPipelineTest.cxx
+  LIBRARIES FlowCenterlinePipeline ARGS y 0.1 0.03)
+flowcenterline_add_test(VoxelizedPhantom02RTest SOURCES VoxelizedPhantomPipelineTest.cxx
+  LIBRARIES FlowCenterlinePipeline ARGS y 0.2 0.05)
+flowcenterline_add_test(VoxelizedPhantom03RTest SOURCES VoxelizedPhantomPipelineTest.cxx
+  LIBRARIES FlowCenterlinePipeline ARGS y 0.3 0.08)
+# Accuracy on the open-ended aorta: within 5 % of VMTK's mean radius.
+flowcenterline_add_test(AortaOpenEndsAccuracyTest SOURCES AortaOpenEndsAccuracyTest.cxx
+  LIBRARIES FlowCenterlinePipeline VTK::IOXML)

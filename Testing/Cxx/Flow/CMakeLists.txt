@@ -1,4 +1,4 @@
-flowcenterline_add_test(FlowPoiseuilleTest SOURCES FlowPoiseuilleTest.cxx
+flowcenterline_add_test(FlowPoiseuilleTest TIMEOUT 1200 SOURCES FlowPoiseuilleTest.cxx
   LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
 flowcenterline_add_test(FlowSolverErrorTest SOURCES FlowSolverErrorTest.cxx
   LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
@@ -8,3 +8,5 @@ if(TARGET FlowCenterlineBoundaries AND TARGET FlowCenterlineSurface)
   flowcenterline_add_test(FlowAortaTest SOURCES FlowAortaTest.cxx
     LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlineBoundaries FlowCenterlineSurface)
 endif()
+flowcenterline_add_test(FlowSimpleTest SOURCES FlowSimpleTest.cxx
+  LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)

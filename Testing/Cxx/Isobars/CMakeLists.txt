@@ -1,2 +1,3 @@
 flowcenterline_add_test(TestMarchingTetrahedra SOURCES TestMarchingTetrahedra.cxx LIBRARIES FlowCenterlineIsobars)
 flowcenterline_add_test(TestTetrahedronQuality SOURCES TestTetrahedronQuality.cxx LIBRARIES FlowCenterlineIsobars)
+flowcenterline_add_test(TestIsobarTopology SOURCES TestIsobarTopology.cxx LIBRARIES FlowCenterlineIsobars)

@@ -67,11 +67,12 @@ int main()
     FC_CHECK(b.DaughterPairs[0] == std::make_pair(1, 2));
     FC_CHECK(all.Stenoses.size() == 2);
   }
-  // A bent daughter: direction is taken over 1.5 junction radii only.
+  // A bent daughter: direction is the chord from 1.5 to 3 parent radii only
+  // (the parent radius is 2 mm: 3 to 6 mm), a knee beyond does not count.
   {
     fc::CenterlineResult tree = fctest::YTree(45.0);
     fc::CenterlineBranch& left = tree.Branches[1];
-    const Eigen::Vector3d knee = fc::PointAtArcLength(left.Points, 5.0);
+    const Eigen::Vector3d knee = fc::PointAtArcLength(left.Points, 7.0);
     left.Points = fctest::Segment(left.Points.front(), knee, 0.25);
     std::vector<Eigen::Vector3d> tail = fctest::Segment(knee, knee + Eigen::Vector3d(-20, 0, 0), 0.25);
     left.Points.insert(left.Points.end(), tail.begin() + 1, tail.end());

@@ -1,1 +1,2 @@
 flowcenterline_add_test(TestCenterlineTree SOURCES TestCenterlineTree.cxx LIBRARIES FlowCenterlineSpline)
+flowcenterline_add_test(TestJunctions SOURCES TestJunctions.cxx LIBRARIES FlowCenterlineTree)

@@ -1,0 +1,175 @@
+#include "IsobarTopology.h"
+#include "DisjointSets.h"
+
+#include "Boundary.h"
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <unordered_map>
+
+namespace fc {
+
+namespace {
+
+struct FaceKey {
+  int A, B, C;
+  bool operator==(const FaceKey& o) const { return this->A == o.A && this->B == o.B && this->C == o.C; }
+};
+struct FaceKeyHash {
+  size_t operator()(const FaceKey& k) const
+  {
+    return (static_cast<size_t>(k.A) * 73856093u) ^ (static_cast<size_t>(k.B) * 19349663u) ^
+      (static_cast<size_t>(k.C) * 83492791u);
+  }
+};
+FaceKey SortedKey(int a, int b, int c)
+{
+  int v[3] = { a, b, c };
+  std::sort(v, v + 3);
+  return { v[0], v[1], v[2] };
+}
+
+// Union-find whose sets carry a flag (the set touches the wanted caps).
+struct FlaggedSets {
+  DisjointSets Sets;
+  std::vector<char> Flag;
+  explicit FlaggedSets(size_t n) : Sets(n), Flag(n, 0) {}
+  int Find(int i) { return this->Sets.Find(i); }
+  void Join(int a, int b)
+  {
+    const char flag = this->Flag[this->Find(a)] || this->Flag[this->Find(b)];
+    this->Flag[this->Sets.Join(a, b)] = flag;
+  }
+};
+
+struct InteriorFace {
+  int T, U;
+  double Low, High; // pressure range over the face's vertices
+};
+
+// One sweep: `high` true walks the levels downward and grows {p >= level},
+// flagging tetrahedra in `capTets`; false walks upward and grows {p < level}.
+// ok[piece] &= the piece's side reaches a flagged tetrahedron.
+void Sweep(const IsobarSet& isobars, const std::vector<double>& tetLow, const std::vector<double>& tetHigh,
+  const std::vector<InteriorFace>& faces, const std::vector<char>& capTets, bool high, std::vector<char>& ok)
+{
+  const int n = static_cast<int>(tetLow.size());
+  // Key of a tetrahedron / face: the pressure at which it enters the set.
+  auto tetKey = [&](int t) { return high ? tetHigh[t] : tetLow[t]; };
+  auto faceKey = [&](const InteriorFace& f) { return high ? f.High : f.Low; };
+  std::vector<int> tetOrder(n);
+  std::iota(tetOrder.begin(), tetOrder.end(), 0);
+  std::vector<int> faceOrder(faces.size());
+  std::iota(faceOrder.begin(), faceOrder.end(), 0);
+  if (high)
+  {
+    std::sort(tetOrder.begin(), tetOrder.end(), [&](int a, int b) { return tetKey(a) > tetKey(b); });
+    std::sort(faceOrder.begin(), faceOrder.end(), [&](int a, int b) { return faceKey(faces[a]) > faceKey(faces[b]); });
+  }
+  else
+  {
+    std::sort(tetOrder.begin(), tetOrder.end(), [&](int a, int b) { return tetKey(a) < tetKey(b); });
+    std::sort(faceOrder.begin(), faceOrder.end(), [&](int a, int b) { return faceKey(faces[a]) < faceKey(faces[b]); });
+  }
+  // Pieces grouped by level.
+  const int levels = static_cast<int>(isobars.Levels.size());
+  std::vector<std::vector<int>> levelPieces(levels);
+  for (size_t p = 0; p < isobars.Pieces.size(); ++p) levelPieces[isobars.Pieces[p].Level].push_back(static_cast<int>(p));
+
+  FlaggedSets sets(n);
+  size_t nextTet = 0, nextFace = 0;
+  for (int k = 0; k < levels; ++k)
+  {
+    const int m = high ? levels - 1 - k : k;
+    const double level = isobars.Levels[m];
+    // {p >= level} holds a tetrahedron (face) with a vertex at or above the
+    // level; {p < level} one with a vertex strictly below.
+    auto inSet = [&](double key) { return high ? key >= level : key < level; };
+    for (; nextTet < tetOrder.size() && inSet(tetKey(tetOrder[nextTet])); ++nextTet)
+    {
+      const int t = tetOrder[nextTet];
+      if (capTets[t]) sets.Flag[sets.Find(t)] = 1; // a cap counts once its tetrahedron is in the set
+    }
+    while (nextFace < faceOrder.size() && inSet(faceKey(faces[faceOrder[nextFace]])))
+    {
+      const InteriorFace& f = faces[faceOrder[nextFace++]];
+      sets.Join(f.T, f.U);
+    }
+    for (int p : levelPieces[m])
+    {
+      const IsobarPiece& piece = isobars.Pieces[p];
+      if (piece.NumberOfTriangles == 0) continue;
+      const int t = isobars.TriangleTetrahedron[piece.FirstTriangle];
+      if (!sets.Flag[sets.Find(t)]) ok[p] = 0;
+    }
+  }
+}
+
+} // namespace
+
+void MarkCrossSections(IsobarSet& isobars, const TetMesh& mesh, const std::vector<double>& pressure)
+{
+  const int n = mesh.NumberOfTetrahedra();
+  if (isobars.Pieces.empty() || n == 0 || static_cast<int>(pressure.size()) != mesh.NumberOfPoints()) return;
+
+  std::unordered_map<FaceKey, int, FaceKeyHash> capFaces; // boundary face -> boundary id
+  for (size_t f = 0; f < mesh.Faces.size() && f < mesh.FaceBoundaryIds.size(); ++f)
+  {
+    if (mesh.FaceBoundaryIds[f] == WallId) continue;
+    capFaces.emplace(SortedKey(mesh.Faces[f][0], mesh.Faces[f][1], mesh.Faces[f][2]), mesh.FaceBoundaryIds[f]);
+  }
+  std::vector<double> tetLow(n), tetHigh(n);
+  std::vector<char> inletTets(n, 0), outletTets(n, 0);
+  std::vector<InteriorFace> interior;
+  interior.reserve(2 * static_cast<size_t>(n));
+  std::unordered_map<FaceKey, int, FaceKeyHash> open;
+  open.reserve(2 * static_cast<size_t>(n));
+  static const int corners[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+  bool haveInlet = false, haveOutlet = false;
+  for (int t = 0; t < n; ++t)
+  {
+    const auto& tet = mesh.Tetrahedra[t];
+    tetLow[t] = tetHigh[t] = pressure[tet[0]];
+    for (int k = 1; k < 4; ++k)
+    {
+      tetLow[t] = std::min(tetLow[t], pressure[tet[k]]);
+      tetHigh[t] = std::max(tetHigh[t], pressure[tet[k]]);
+    }
+    for (const auto& c : corners)
+    {
+      const int a = tet[c[0]], b = tet[c[1]], d = tet[c[2]];
+      const FaceKey key = SortedKey(a, b, d);
+      const auto found = open.find(key);
+      if (found == open.end())
+      {
+        open.emplace(key, t);
+        continue;
+      }
+      const double lo = std::min({ pressure[a], pressure[b], pressure[d] });
+      const double hi = std::max({ pressure[a], pressure[b], pressure[d] });
+      interior.push_back({ found->second, t, lo, hi });
+      open.erase(found);
+    }
+  }
+  for (const auto& [key, t] : open)
+  {
+    const auto cap = capFaces.find(key);
+    if (cap == capFaces.end()) continue;
+    if (cap->second == InletId) { inletTets[t] = 1; haveInlet = true; }
+    else if (cap->second >= FirstOutletId) { outletTets[t] = 1; haveOutlet = true; }
+  }
+  std::vector<char> ok(isobars.Pieces.size(), 1);
+  if (haveInlet) Sweep(isobars, tetLow, tetHigh, interior, inletTets, true, ok);
+  if (haveOutlet) Sweep(isobars, tetLow, tetHigh, interior, outletTets, false, ok);
+  // A piece through a tetrahedron on a cap is cut by the cap: part of a
+  // cross-section, its center off the axis (the cap center stands for it).
+  for (size_t i = 0; i < isobars.TrianglePiece.size() && i < isobars.TriangleTetrahedron.size(); ++i)
+  {
+    const int t = isobars.TriangleTetrahedron[i];
+    if (t >= 0 && t < n && (inletTets[t] || outletTets[t])) ok[isobars.TrianglePiece[i]] = 0;
+  }
+  for (size_t p = 0; p < isobars.Pieces.size(); ++p) isobars.Pieces[p].CrossSection = ok[p] != 0;
+}
+
+} // namespace fc

@@ -1,0 +1,25 @@
+#pragma once
+// The one place that includes ITK. ITK 5.2 bundles its own Eigen, which
+// cannot share a translation unit with Eigen 3.4, so this header and its
+// source use neither Eigen nor any header that includes it.
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+namespace fc {
+
+struct ItkVolume {
+  vtkSmartPointer<vtkImageData> Values; // float scalars of one layer, origin 0, spacing 1
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // row-major
+  unsigned int Layers = 1;
+};
+
+// Reads layer `layer` (the pixel component) of a 3-D image. Throws
+// InputError naming path: unreadable file, an image that is not 3-D, an
+// absent layer.
+ItkVolume ReadItkVolume(const std::string& path, int layer);
+
+} // namespace fc

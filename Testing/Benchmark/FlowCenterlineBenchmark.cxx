@@ -1,0 +1,397 @@
+// flowcenterline-benchmark [--aorta SURFACE] [--pipes N1,N2,...] [--solver coupled|simple]
+//                          [--no-centerline] [--verbose] [--repeat K] [--output-folder DIR]
+//
+// Per stage (read, boundary cut, TetGen, flow, centerline, write): wall time
+// and peak resident memory, the peak reset between stages (write "5" to
+// /proc/self/clear_refs, read VmHWM from /proc/self/status). Runs the VMTK
+// aorta (when the shared data is there) and generated straight pipes of about
+// the requested numbers of tetrahedra, then fits cost ~ N^k over the pipes.
+#include "AtomicFile.h"
+#include "BoundaryCutter.h"
+#include "CenterlineExtraction.h"
+#include "CenterlinePolyData.h"
+#include "Errors.h"
+#include "FlowFieldWriter.h"
+#include "FlowSolver.h"
+#include "LumenMesher.h"
+#include "SurfaceReader.h"
+#include "TubePhantoms.h"
+
+#include <vtkPolyData.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+// Peak resident set size since the last reset, in bytes (0 when unknown).
+long long PeakResidentBytes()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, 6, "VmHWM:") == 0)
+    {
+      return std::atoll(line.c_str() + 6) * 1024LL;
+    }
+  }
+  return 0;
+}
+
+long long CurrentResidentBytes()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, 6, "VmRSS:") == 0)
+    {
+      return std::atoll(line.c_str() + 6) * 1024LL;
+    }
+  }
+  return 0;
+}
+
+// User + system CPU seconds of the whole process (all threads): under a
+// shared, loaded machine this is the steadier figure; wall time is what a
+// user waits.
+double ProcessCpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+void ResetPeak()
+{
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+}
+
+struct StageFigure {
+  std::string Name;
+  double Seconds = 0;
+  double CpuSeconds = 0;
+  long long PeakBytes = 0;  // VmHWM during the stage
+  long long StartBytes = 0; // VmRSS at its start
+};
+
+struct CaseFigures {
+  std::string Name;
+  int Tetrahedra = 0;
+  int Points = 0;
+  int LinearIterations = 0;
+  std::vector<StageFigure> Stages;
+  std::vector<double> FlowSplit; // wall s: assembly, factorisation, iterations
+  double FlowSeconds(bool cpu = false) const
+  {
+    double s = 0;
+    for (const auto& stage : this->Stages)
+    {
+      if (stage.Name == "boundary cut" || stage.Name == "TetGen" || stage.Name == "flow")
+      {
+        s += cpu ? stage.CpuSeconds : stage.Seconds;
+      }
+    }
+    return s;
+  }
+  long long Peak() const
+  {
+    long long peak = 0;
+    for (const auto& stage : this->Stages)
+    {
+      peak = std::max(peak, stage.PeakBytes);
+    }
+    return peak;
+  }
+};
+
+template <class Work>
+void Measure(CaseFigures& figures, const std::string& name, Work&& work)
+{
+  ResetPeak();
+  StageFigure stage;
+  stage.Name = name;
+  stage.StartBytes = CurrentResidentBytes();
+  const double cpuStart = ProcessCpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  stage.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stage.CpuSeconds = ProcessCpuSeconds() - cpuStart;
+  stage.PeakBytes = PeakResidentBytes();
+  figures.Stages.push_back(stage);
+}
+
+struct Options {
+  std::string Aorta = "";
+  std::vector<double> PipeTetrahedra = { 1e4, 1e5, 1e6 };
+  fc::FlowParameters Flow;
+  fc::MeshParameters Mesh;
+  bool Centerline = true;
+  bool Verbose = false;
+  std::string OutputFolder = "";
+};
+
+void Print(const CaseFigures& figures)
+{
+  std::printf("\n%s: %d tetrahedra, %d points, %d linear iterations\n", figures.Name.c_str(), figures.Tetrahedra,
+    figures.Points, figures.LinearIterations);
+  std::printf("  %-14s %9s %9s %12s %12s\n", "stage", "wall s", "cpu s", "peak MB", "start MB");
+  for (const auto& stage : figures.Stages)
+  {
+    std::printf("  %-14s %9.3f %9.3f %12.1f %12.1f\n", stage.Name.c_str(), stage.Seconds, stage.CpuSeconds,
+      stage.PeakBytes / 1048576.0,
+      stage.StartBytes / 1048576.0);
+  }
+  if (figures.FlowSplit.size() == 3)
+  {
+    std::printf("  flow = assembly %.3f s + factorisation %.3f s + iterations %.3f s (wall)\n", figures.FlowSplit[0],
+      figures.FlowSplit[1], figures.FlowSplit[2]);
+  }
+  std::printf("  boundary cut + TetGen + flow (the `flow` command less read/write): %.3f s wall, %.3f s cpu\n",
+    figures.FlowSeconds(), figures.FlowSeconds(true));
+  if (figures.Tetrahedra > 0)
+  {
+    std::printf("  peak %.1f MB = %.0f bytes per tetrahedron\n", figures.Peak() / 1048576.0,
+      double(figures.Peak()) / figures.Tetrahedra);
+  }
+  std::fflush(stdout);
+}
+
+// Runs the stages after the capped surface exists.
+void RunFromCapped(CaseFigures& figures, const fc::CappedSurface& capped, const fc::MeshParameters& meshParameters,
+  const Options& options)
+{
+  fc::TetMesh mesh;
+  Measure(figures, "TetGen", [&] { mesh = fc::MeshLumen(capped, meshParameters); });
+  figures.Tetrahedra = mesh.NumberOfTetrahedra();
+  figures.Points = mesh.NumberOfPoints();
+  fc::FlowField flow;
+  // The solver reports "factoring" after assembly and its first iteration
+  // after the factorisations: split the flow stage there.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point never = Clock::time_point::min();
+  Clock::time_point factoring = never, iterating = never;
+  const Clock::time_point flowStart = Clock::now();
+  const fc::Progress progress([&](const std::string&, double, const std::string& detail) {
+    if (factoring == never && detail == "factoring")
+    {
+      factoring = Clock::now();
+    }
+    if (iterating == never && detail.find("iteration") != std::string::npos)
+    {
+      iterating = Clock::now();
+    }
+    if (options.Verbose && detail.compare(0, 9, "iteration") != 0)
+    {
+      std::printf("    %.3f s  %s\n", std::chrono::duration<double>(Clock::now() - flowStart).count(), detail.c_str());
+    }
+  });
+  Measure(figures, "flow", [&] { flow = fc::SolveFlow(mesh, options.Flow, progress); });
+  if (factoring != never && iterating != never)
+  {
+    const Clock::time_point flowEnd = flowStart + std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(figures.Stages.back().Seconds));
+    auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    figures.FlowSplit = { seconds(flowStart, factoring), seconds(factoring, iterating), seconds(iterating, flowEnd) };
+  }
+  figures.LinearIterations = flow.LinearIterations;
+  fc::CenterlineResult centerline;
+  bool haveCenterline = false;
+  if (options.Centerline)
+  {
+    try
+    {
+      Measure(figures, "centerline", [&] {
+        centerline = fc::ExtractCenterline(mesh, flow.Pressure, fc::CenterlineParameters());
+      });
+      haveCenterline = true;
+    }
+    catch (const std::exception& error)
+    {
+      std::printf("  (centerline failed: %s)\n", error.what());
+    }
+  }
+  if (!options.OutputFolder.empty())
+  {
+    Measure(figures, "write", [&] {
+      const std::string stem = options.OutputFolder + "/" + figures.Name;
+      fc::WriteFlowField(stem + "-flow.vtu", mesh, flow);
+      if (haveCenterline)
+      {
+        fc::WriteCenterlinePolyData(centerline, stem + "-centerline.vtp");
+      }
+    });
+  }
+}
+
+std::vector<double> ParseList(const std::string& text)
+{
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    values.push_back(std::atof(item.c_str()));
+  }
+  return values;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options options;
+  const char* data = std::getenv("FLOWCENTERLINE_SHARED_DATA");
+  options.Aorta = std::string(data ? data : "/work/shared/data") + "/vmtk/aorta-surface.vtp";
+  options.OutputFolder = "/tmp/flowcenterline-benchmark";
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    const bool hasValue = i + 1 < argc;
+    if (arg == "--aorta" && hasValue)
+    {
+      options.Aorta = argv[++i];
+    }
+    else if (arg == "--no-aorta")
+    {
+      options.Aorta.clear();
+    }
+    else if (arg == "--pipes" && hasValue)
+    {
+      options.PipeTetrahedra = ParseList(argv[++i]);
+    }
+    else if (arg == "--solver" && hasValue)
+    {
+      const std::string s = argv[++i];
+      options.Flow.LinearScheme = s == "simple" ? fc::FlowParameters::Solver::Simple : fc::FlowParameters::Solver::Coupled;
+    }
+    else if (arg == "--reynolds" && hasValue)
+    {
+      options.Flow.Reynolds = std::atof(argv[++i]);
+    }
+    else if (arg == "--tolerance" && hasValue)
+    {
+      options.Flow.LinearTolerance = std::atof(argv[++i]);
+    }
+    else if (arg == "--cells-across" && hasValue)
+    {
+      options.Mesh.CellsAcrossDiameter = std::atof(argv[++i]);
+    }
+    else if (arg == "--verbose")
+    {
+      options.Verbose = true;
+    }
+    else if (arg == "--no-centerline")
+    {
+      options.Centerline = false;
+    }
+    else if (arg == "--output-folder" && hasValue)
+    {
+      options.OutputFolder = argv[++i];
+    }
+    else if (arg == "--no-write")
+    {
+      options.OutputFolder.clear();
+    }
+    else
+    {
+      std::printf("usage: flowcenterline-benchmark [--aorta SURFACE | --no-aorta] [--pipes N1,N2,...]\n"
+                  "  [--solver coupled|simple] [--reynolds RE] [--tolerance T] [--cells-across C] [--no-centerline] [--verbose] [--output-folder DIR | --no-write]\n"
+                  "Prints wall time and peak memory (VmHWM, reset between stages) per stage for the VMTK aorta\n"
+                  "and generated straight pipes (R = 1 mm) of about N tetrahedra (default 1e4,1e5,1e6),\n"
+                  "and the fitted exponent k of cost ~ N^k over the pipes.\n");
+      return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;
+    }
+  }
+  if (!options.OutputFolder.empty())
+  {
+    fc::MakeDirectories(options.OutputFolder);
+  }
+
+  try
+  {
+    if (!options.Aorta.empty() && std::ifstream(options.Aorta).good())
+    {
+      CaseFigures figures;
+      figures.Name = "aorta";
+      vtkSmartPointer<vtkPolyData> surface;
+      Measure(figures, "read", [&] { surface = fc::ReadSurface(options.Aorta); });
+      const std::vector<Eigen::Vector3d> endpoints = { { 221.48, 181.08, 22.50 }, { 235.55, 98.44, 30.27 },
+        { 209.18, 100.82, 33.00 } };
+      fc::CappedSurface capped;
+      Measure(figures, "boundary cut", [&] { capped = fc::CutAndCapBoundaries(surface, endpoints); });
+      RunFromCapped(figures, capped, options.Mesh, options);
+      Print(figures);
+    }
+    else if (!options.Aorta.empty())
+    {
+      std::printf("aorta skipped: %s not found\n", options.Aorta.c_str());
+    }
+
+    // Straight pipes, R = 1 mm: the default mesh has ~7,900 tetrahedra per mm
+    // of length; below 2 mm the mesh is refined instead of the pipe shortened.
+    constexpr double TetrahedraPerMillimetre = 7900;
+    std::vector<double> sizes, costs, peaks;
+    for (double target : options.PipeTetrahedra)
+    {
+      fc::MeshParameters meshParameters = options.Mesh;
+      double length = target / TetrahedraPerMillimetre;
+      if (length < 2)
+      {
+        meshParameters.CellsAcrossDiameter *= std::cbrt(length / 2);
+        length = 2;
+      }
+      CaseFigures figures;
+      char name[64];
+      std::snprintf(name, sizeof(name), "pipe-%.0fk", target / 1000);
+      figures.Name = name;
+      fc::CappedSurface capped;
+      Measure(figures, "generate", [&] { capped = fc::MakeStraightTube(1.0, length).Capped; });
+      RunFromCapped(figures, capped, meshParameters, options);
+      Print(figures);
+      sizes.push_back(figures.Tetrahedra);
+      costs.push_back(figures.FlowSeconds(true));
+      peaks.push_back(double(figures.Peak()));
+    }
+    if (sizes.size() >= 2)
+    {
+      // Least-squares slope of log(cost) over log(N).
+      auto slope = [&](const std::vector<double>& y) {
+        double mx = 0, my = 0;
+        for (size_t i = 0; i < sizes.size(); ++i)
+        {
+          mx += std::log(sizes[i]);
+          my += std::log(y[i]);
+        }
+        mx /= sizes.size();
+        my /= sizes.size();
+        double sxy = 0, sxx = 0;
+        for (size_t i = 0; i < sizes.size(); ++i)
+        {
+          sxy += (std::log(sizes[i]) - mx) * (std::log(y[i]) - my);
+          sxx += (std::log(sizes[i]) - mx) * (std::log(sizes[i]) - mx);
+        }
+        return sxx > 0 ? sxy / sxx : 0.0;
+      };
+      std::printf("\npipes: TetGen + flow cpu time ~ N^%.2f, peak memory ~ N^%.2f (N = tetrahedra)\n", slope(costs),
+        slope(peaks));
+    }
+  }
+  catch (const std::exception& error)
+  {
+    std::fprintf(stderr, "flowcenterline-benchmark: %s\n", error.what());
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}

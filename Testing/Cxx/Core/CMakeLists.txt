@@ -1,0 +1,1 @@
+flowcenterline_add_test(AtomicFileTest SOURCES AtomicFileTest.cxx LIBRARIES FlowCenterlineCore)

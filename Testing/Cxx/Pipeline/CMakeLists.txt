@@ -1,0 +1,23 @@
+# End-to-end accuracy: surface in, centerline out, through fc::FlowCenterlinePipeline.
+# PipelineAccuracyReport is a command (no test): it prints the figures of each
+# knob (aorta vs VMTK, the paper's Tables 1-2).
+add_executable(PipelineAccuracyReport PipelineAccuracyReport.cxx)
+target_link_libraries(PipelineAccuracyReport PRIVATE FlowCenterlinePipeline)
+target_include_directories(PipelineAccuracyReport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(PipelineAccuracyReport PRIVATE
+  FLOWCENTERLINE_SHARED_DATA_DIR="${FLOWCENTERLINE_SHARED_DATA_DIR}"
+  FLOWCENTERLINE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Output")
+
+foreach(phantom helix stenosis bifurcation trifurcation noisy-helix noisy-bifurcation noisy-stenosis)
+  set(name PipelinePhantomsTest_${phantom})
+  if(phantom STREQUAL helix)
+    flowcenterline_add_test(${name} SOURCES PipelinePhantomsTest.cxx LIBRARIES FlowCenterlinePipeline ARGS ${phantom})
+    set(phantomsTarget ${name})
+  else()
+    add_test(NAME ${name} COMMAND ${phantomsTarget} ${phantom})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  endif()
+endforeach()
+
+flowcenterline_add_test(PipelineAortaTest SOURCES PipelineAortaTest.cxx LIBRARIES FlowCenterlinePipeline)
+flowcenterline_add_test(PipelineTablesTest SOURCES PipelineTablesTest.cxx LIBRARIES FlowCenterlinePipeline)

@@ -1,0 +1,88 @@
+// Surfaces from labelmaps: a vessel 3 voxels across keeps its topology (one
+// closed genus-0 piece), every vertex stays within half a voxel of the
+// labelmap boundary, and the piece to keep is chosen as asked.
+#include "Errors.h"
+#include "LabelmapSurface.h"
+#include "PhantomModifiers.h"
+#include "SurfaceCheck.h"
+#include "TestingMacros.h"
+#include "TubePhantoms.h"
+
+#include <vtkCellLocator.h>
+#include <vtkExtractEdges.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
+
+int main()
+{
+  // Diameter 3 voxels.
+  const fc::Phantom tube = fc::MakeStraightTube(1.5, 15.0);
+  const fc::BinaryLabelmap labelmap = fc::LabelmapFromImageData(fc::Voxelize(tube, 1.0), "tube");
+  fc::LabelmapSurfaceParameters raw;
+  raw.SmoothingIterations = 0;
+  raw.TargetTriangles = 0;
+  const fc::LabelmapSurface boundary = fc::ExtractLabelmapSurface(labelmap, raw);
+  fc::LabelmapSurfaceParameters parameters;
+  parameters.TargetTriangles = 120; // force decimation
+  const fc::LabelmapSurface smooth = fc::ExtractLabelmapSurface(labelmap, parameters);
+  FC_CHECK(smooth.Notes.empty());
+  vtkPolyData* surface = smooth.Surface;
+  std::printf("raw %lld triangles, smoothed and decimated %lld\n", (long long)boundary.Surface->GetNumberOfPolys(),
+    (long long)surface->GetNumberOfPolys());
+  FC_CHECK(surface->GetNumberOfPolys() < boundary.Surface->GetNumberOfPolys());
+  fc::RequireClosedManifoldSingleComponent(surface, "3-voxel tube");
+  vtkNew<vtkExtractEdges> edges;
+  edges->SetInputData(surface);
+  edges->Update();
+  const long long euler = surface->GetNumberOfPoints() - edges->GetOutput()->GetNumberOfLines() + surface->GetNumberOfPolys();
+  FC_CHECK(euler == 2);
+
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(boundary.Surface);
+  locator->BuildLocator();
+  double worst = 0;
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    double x[3], closest[3], d2;
+    vtkIdType cell;
+    int sub;
+    surface->GetPoint(p, x);
+    locator->FindClosestPoint(x, closest, cell, sub, d2);
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  std::printf("largest distance to the labelmap boundary: %.3f voxel\n", worst);
+  FC_CHECK(worst <= 0.5 + 1e-6);
+
+  // Two pieces: the largest is kept with a note; a point picks the other.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(20, 10, 10);
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetNumberOfValues(2000);
+  values->FillValue(0);
+  for (int k = 2; k < 8; ++k)
+    for (int j = 2; j < 8; ++j)
+    {
+      for (int i = 2; i < 8; ++i)
+        values->SetValue((k * 10 + j) * 20 + i, 1); // 216 voxels
+      for (int i = 12; i < 15; ++i)
+        values->SetValue((k * 10 + j) * 20 + i, 1); // 108 voxels
+    }
+  image->GetPointData()->SetScalars(values);
+  const fc::BinaryLabelmap pieces = fc::LabelmapFromImageData(image, "two pieces");
+  const fc::LabelmapSurface largest = fc::ExtractLabelmapSurface(pieces, parameters);
+  FC_CHECK(largest.KeptVoxels == 216 && largest.Notes.size() == 1);
+  std::printf("note: %s\n", largest.Notes.front().c_str());
+  const fc::LabelmapSurface chosen = fc::ExtractLabelmapSurface(pieces, parameters, Eigen::Vector3d(13, 5, 5));
+  FC_CHECK(chosen.KeptVoxels == 108);
+  FC_CHECK_THROWS(fc::ExtractLabelmapSurface(pieces, parameters, Eigen::Vector3d(100, 5, 5)), fc::InputError);
+  values->FillValue(0);
+  values->SetValue(0, 0);
+  vtkNew<vtkImageData> flat;
+  flat->SetDimensions(20, 100, 1);
+  flat->GetPointData()->SetScalars(values);
+  FC_CHECK_THROWS(fc::LabelmapFromImageData(flat, "flat"), fc::InputError); // 2-D
+  FC_CHECK_THROWS(fc::LabelmapFromImageData(image, "empty"), fc::InputError); // empty
+  return EXIT_SUCCESS;
+}

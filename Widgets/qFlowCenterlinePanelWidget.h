@@ -1,0 +1,147 @@
+#pragma once
+// The module panel: endpoints (placed in the 3D view, listed in a table,
+// loaded from and saved to a Slicer point list), the Advanced parameters,
+// Apply / Cancel with progress, the branch table and the exports.
+//
+// It drives a qFlowCenterlineSceneWidget given with setSceneWidget(); in
+// Slicer the same panel would drive the 3D view through MRML instead.
+#include "FlowCenterlinePipeline.h"
+#include "qFlowCenterlinePipelineRunner.h"
+
+#include <QWidget>
+
+#include <Eigen/Core>
+#include <vtkSmartPointer.h>
+
+#include <memory>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QTableWidget;
+class QToolButton;
+class qFlowCenterlineParametersWidget;
+class qFlowCenterlineSceneWidget;
+class vtkPolyData;
+
+class qFlowCenterlinePanelWidget : public QWidget {
+  Q_OBJECT
+public:
+  explicit qFlowCenterlinePanelWidget(QWidget* parent = nullptr);
+  ~qFlowCenterlinePanelWidget() override;
+
+  void setSceneWidget(qFlowCenterlineSceneWidget* scene);
+  qFlowCenterlineSceneWidget* sceneWidget() const { return this->Scene; }
+
+  // Surface: read with fc::ReadSurface, or a labelmap / segmentation turned
+  // into a surface with its ends detected; false and the error shown on failure.
+  bool loadSurface(const QString& path);
+  void setSurface(vtkPolyData* surface, const QString& name);
+  vtkPolyData* surface() const { return this->Surface; }
+
+  // Endpoints: inlet first, then outlets (mm, file coordinates).
+  const std::vector<Eigen::Vector3d>& endpoints() const { return this->Endpoints; }
+  void setEndpoints(const std::vector<Eigen::Vector3d>& endpoints);
+  void addEndpoint(const Eigen::Vector3d& point);
+  void moveEndpoint(int index, const Eigen::Vector3d& point);
+  void removeEndpoint(int index);
+  // Makes the endpoint the inlet (the former inlet becomes an outlet).
+  void makeInlet(int index);
+  // Endpoints found on the surface (open rims, ModelFaceID caps or the tips of
+  // a closed surface); false and the error shown when unavailable or failed.
+  bool detectEnds();
+  // Slicer point list .mrk.json; false and the error shown on failure.
+  bool loadEndpoints(const QString& path);
+  bool saveEndpoints(const QString& path);
+
+  fc::PipelineParameters parameters() const; // Advanced values + endpoints
+  qFlowCenterlineParametersWidget* parametersWidget() const { return this->Parameters; }
+
+  // Starts the run; false (error shown) when the input is incomplete or a run is going.
+  bool apply();
+  void cancel();
+  bool isRunning() const;
+  std::shared_ptr<const qFlowCenterlineRunResult> result() const { return this->Result; }
+  bool hasResult() const { return this->Result != nullptr; }
+
+  // Exports of the current result; false and the error shown on failure.
+  bool exportAll(const QString& folder);        // fc::WriteCenterlineOutputs
+  bool exportCurves(const QString& folder);     // curves/branch-N.mrk.json
+  bool exportCenterline(const QString& path);   // centerline.vtp
+  bool exportPaths(const QString& path);        // paths.vtp
+  bool exportMeasurements(const QString& path); // measurements.csv
+
+  QString errorText() const;
+  void showError(const QString& message);
+  void clearError();
+
+  // For tests and the viewer.
+  QTableWidget* endpointTable() const { return this->EndpointTable; }
+  QTableWidget* branchTable() const { return this->BranchTable; }
+  QPushButton* applyButton() const { return this->ApplyButton; }
+  QPushButton* cancelButton() const { return this->CancelButton; }
+  QPushButton* detectEndsButton() const { return this->DetectEndsButton; }
+  QProgressBar* progressBar() const { return this->Progress; }
+  QLabel* progressLabel() const { return this->ProgressLabel; }
+  QCheckBox* isobarsCheckBox() const { return this->ShowIsobars; }
+  qFlowCenterlinePipelineRunner* runner() const { return this->Runner; }
+
+signals:
+  void endpointsChanged();
+  void runStarted();
+  // ok: a new result is shown; otherwise cancelled or failed (error shown).
+  void runFinished(bool ok);
+  void errorShown(const QString& message);
+
+private slots:
+  void onProgress(const QString& stage, double fraction, const QString& detail);
+  void onSucceeded();
+  void onFailed(const QString& message);
+  void onCancelled();
+  void onRunnerFinished();
+  void onEndpointSelectionChanged();
+  void onBranchSelectionChanged();
+  void updateButtons();
+
+private:
+  void buildUi();
+  void updateEndpointTable();
+  void updateBranchTable();
+  void showResult();
+  void setResult(std::shared_ptr<const qFlowCenterlineRunResult> result);
+  int selectedEndpointRow() const;
+  bool requireResult();
+  template <class Write>
+  bool runExport(const QString& what, Write&& write);
+
+  qFlowCenterlineSceneWidget* Scene = nullptr;
+  vtkSmartPointer<vtkPolyData> Surface;
+  QString SurfaceName;
+  std::vector<Eigen::Vector3d> Endpoints;
+  qFlowCenterlinePipelineRunner* Runner = nullptr;
+  std::shared_ptr<const qFlowCenterlineRunResult> Result;
+
+  QLabel* SurfaceLabel = nullptr;
+  QTableWidget* EndpointTable = nullptr;
+  QPushButton* DetectEndsButton = nullptr;
+  QPushButton* MakeInletButton = nullptr;
+  QPushButton* DeleteButton = nullptr;
+  QPushButton* LoadEndpointsButton = nullptr;
+  QPushButton* SaveEndpointsButton = nullptr;
+  QToolButton* AdvancedToggle = nullptr;
+  qFlowCenterlineParametersWidget* Parameters = nullptr;
+  QPushButton* ApplyButton = nullptr;
+  QPushButton* CancelButton = nullptr;
+  QProgressBar* Progress = nullptr;
+  QLabel* ProgressLabel = nullptr;
+  QLabel* ErrorLabel = nullptr;
+  QSlider* OpacitySlider = nullptr;
+  QComboBox* ColorByCombo = nullptr;
+  QCheckBox* ShowIsobars = nullptr;
+  QTableWidget* BranchTable = nullptr;
+  QList<QPushButton*> ExportButtons;
+};

@@ -1,0 +1,68 @@
+#pragma once
+// Runs fc::FlowCenterlinePipeline in a worker thread so the window stays
+// responsive. Progress arrives as queued signals in the owner's thread;
+// cancel() stops the run at the pipeline's next check.
+#include "FlowCenterlinePipeline.h"
+
+#include <QObject>
+#include <QString>
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <atomic>
+#include <memory>
+
+class QThread;
+
+// What a successful run leaves for display and export.
+struct qFlowCenterlineRunResult {
+  fc::PipelineResult Pipeline;
+  // Isobaric surfaces on a few uniform pressure levels, for display only
+  // (cell array "Pressure"); null when they could not be computed.
+  vtkSmartPointer<vtkPolyData> Isobars;
+};
+
+class qFlowCenterlinePipelineRunner : public QObject {
+  Q_OBJECT
+public:
+  explicit qFlowCenterlinePipelineRunner(QObject* parent = nullptr);
+  ~qFlowCenterlinePipelineRunner() override; // cancels and waits for a running job
+
+  // Number of isobaric levels computed for display after the run (0: none).
+  void setDisplayIsobarLevels(int levels) { this->DisplayIsobarLevels = levels; }
+
+  // Copies the surface and starts; false (and nothing happens) when a run is
+  // already going.
+  bool start(vtkPolyData* surface, const fc::PipelineParameters& parameters);
+  bool isRunning() const { return this->Thread != nullptr; }
+
+  // The last successful run (null before the first or after a failed one).
+  std::shared_ptr<const qFlowCenterlineRunResult> result() const { return this->Result; }
+
+public slots:
+  void cancel();
+
+signals:
+  void started();
+  // overallFraction 0..1 over the whole run.
+  void progressChanged(const QString& stage, double overallFraction, const QString& detail);
+  void succeeded();
+  // message says what went wrong and what to change.
+  void failed(const QString& message);
+  void cancelled();
+  // After succeeded / failed / cancelled, once the worker thread is gone.
+  void finished();
+
+private:
+  enum class Outcome { Succeeded, Failed, Cancelled };
+  void onWorkerDone(Outcome outcome, const QString& message, std::shared_ptr<qFlowCenterlineRunResult> result);
+
+  QThread* Thread = nullptr;
+  std::shared_ptr<fc::FlowCenterlinePipeline> Pipeline;
+  // Set by cancel(); the pipeline's own flag is reset when Run() starts, so a
+  // cancel that comes before is re-applied from the progress callback.
+  std::shared_ptr<std::atomic<bool>> CancelRequested;
+  std::shared_ptr<const qFlowCenterlineRunResult> Result;
+  int DisplayIsobarLevels = 12;
+};
