@@ -63,6 +63,37 @@ struct PointAttribute {
   }
 };
 
+// The point arrays both centerline.vtp and paths.vtp carry, filled from
+// anything with Radius, EquivalentRadius, Pressure and Abscissa vectors
+// (a CenterlineBranch or a PathProfile).
+struct CenterlinePointAttributes {
+  PointAttribute Radius{ "Radius", "MaximumInscribedSphereRadius" };
+  PointAttribute EquivalentRadius{ "EquivalentRadius", nullptr };
+  PointAttribute Pressure{ "Pressure", nullptr };
+  PointAttribute Abscissa{ "Abscissa", "Abscissas" };
+
+  template <class Source>
+  void Append(const Source& source, size_t count)
+  {
+    this->Radius.Append(source.Radius, 0, count);
+    this->EquivalentRadius.Append(source.EquivalentRadius, 0, count);
+    this->Pressure.Append(source.Pressure, 0, count);
+    this->Abscissa.Append(source.Abscissa, 0, count);
+  }
+
+  void AddTo(vtkPointData* pointData)
+  {
+    for (PointAttribute* attribute : { &this->Radius, &this->EquivalentRadius, &this->Pressure, &this->Abscissa })
+    {
+      attribute->AddTo(pointData);
+    }
+    if (this->Radius.Present)
+    {
+      pointData->SetActiveScalars("Radius");
+    }
+  }
+};
+
 vtkIdType AppendPolyline(vtkPoints* points, vtkCellArray* lines, const std::vector<Eigen::Vector3d>& polyline)
 {
   const vtkIdType first = points->GetNumberOfPoints();
@@ -133,10 +164,7 @@ vtkSmartPointer<vtkPolyData> BuildCenterlinePolyData(const CenterlineResult& res
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  PointAttribute radius{ "Radius", "MaximumInscribedSphereRadius" };
-  PointAttribute equivalentRadius{ "EquivalentRadius", nullptr };
-  PointAttribute pressure{ "Pressure", nullptr };
-  PointAttribute abscissa{ "Abscissa", "Abscissas" };
+  CenterlinePointAttributes attributes;
   vtkSmartPointer<vtkIntArray> branchIds = IntArray("BranchId");
   vtkSmartPointer<vtkIntArray> parentIds = IntArray("ParentBranchId");
   vtkSmartPointer<vtkIntArray> endIds = IntArray("EndBoundaryId");
@@ -149,10 +177,7 @@ vtkSmartPointer<vtkPolyData> BuildCenterlinePolyData(const CenterlineResult& res
       continue;
     }
     AppendPolyline(points, lines, branch.Points);
-    radius.Append(branch.Radius, 0, n);
-    equivalentRadius.Append(branch.EquivalentRadius, 0, n);
-    pressure.Append(branch.Pressure, 0, n);
-    abscissa.Append(branch.Abscissa, 0, n);
+    attributes.Append(branch, n);
     branchIds->InsertNextValue(static_cast<int>(id));
     parentIds->InsertNextValue(branch.ParentId);
     endIds->InsertNextValue(branch.EndBoundaryId);
@@ -160,14 +185,7 @@ vtkSmartPointer<vtkPolyData> BuildCenterlinePolyData(const CenterlineResult& res
   auto polyData = vtkSmartPointer<vtkPolyData>::New();
   polyData->SetPoints(points);
   polyData->SetLines(lines);
-  for (PointAttribute* attribute : { &radius, &equivalentRadius, &pressure, &abscissa })
-  {
-    attribute->AddTo(polyData->GetPointData());
-  }
-  if (radius.Present)
-  {
-    polyData->GetPointData()->SetActiveScalars("Radius");
-  }
+  attributes.AddTo(polyData->GetPointData());
   polyData->GetCellData()->AddArray(branchIds);
   polyData->GetCellData()->AddArray(parentIds);
   polyData->GetCellData()->AddArray(endIds);
@@ -179,10 +197,7 @@ vtkSmartPointer<vtkPolyData> BuildPathsPolyData(const CenterlineResult& result)
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  PointAttribute radius{ "Radius", "MaximumInscribedSphereRadius" };
-  PointAttribute equivalentRadius{ "EquivalentRadius", nullptr };
-  PointAttribute pressure{ "Pressure", nullptr };
-  PointAttribute abscissa{ "Abscissa", "Abscissas" };
+  CenterlinePointAttributes attributes;
   vtkSmartPointer<vtkIntArray> pointBranchIds = IntArray("BranchId");
   vtkSmartPointer<vtkIntArray> outletIds = IntArray("OutletId");
   vtkNew<vtkStringArray> outletNames;
@@ -197,10 +212,7 @@ vtkSmartPointer<vtkPolyData> BuildPathsPolyData(const CenterlineResult& result)
       continue;
     }
     AppendPolyline(points, lines, path.Points);
-    radius.Append(path.Radius, 0, n);
-    equivalentRadius.Append(path.EquivalentRadius, 0, n);
-    pressure.Append(path.Pressure, 0, n);
-    abscissa.Append(path.Abscissa, 0, n);
+    attributes.Append(path, n);
     for (int id : path.PointBranchIds)
     {
       pointBranchIds->InsertNextValue(id);
@@ -212,14 +224,7 @@ vtkSmartPointer<vtkPolyData> BuildPathsPolyData(const CenterlineResult& result)
   auto polyData = vtkSmartPointer<vtkPolyData>::New();
   polyData->SetPoints(points);
   polyData->SetLines(lines);
-  for (PointAttribute* attribute : { &radius, &equivalentRadius, &pressure, &abscissa })
-  {
-    attribute->AddTo(polyData->GetPointData());
-  }
-  if (radius.Present)
-  {
-    polyData->GetPointData()->SetActiveScalars("Radius");
-  }
+  attributes.AddTo(polyData->GetPointData());
   polyData->GetPointData()->AddArray(pointBranchIds);
   polyData->GetCellData()->AddArray(outletIds);
   polyData->GetCellData()->AddArray(outletNames);
