@@ -124,7 +124,7 @@ Flow (lengths mm, speed mm/s, viscosity Pa*s, density kg/m^3, pressure Pa):
 
 Centerline:
   --levels N               isobaric levels (default: about one per half radius of length, see below)
-  --level-placement P      arclength (default: centers evenly spaced along each branch) or
+  --level-placement P      arclength (default: a center every quarter of the local radius along each branch) or
                            uniform (the paper's eq. 7, evenly spaced in pressure)
   --center C               area (default: area-weighted centroid) or mean (paper eq. 8, mean of triangle centers)
   --retetrahedralize       march on a Delaunay tetrahedralization of the pressure samples (the paper's variant)
