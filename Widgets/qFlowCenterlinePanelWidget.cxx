@@ -87,18 +87,18 @@ void qFlowCenterlinePanelWidget::buildUi()
   auto* layout = new QVBoxLayout(this);
 
   // Input
-  auto* inputBox = new QGroupBox(tr("Input"));
-  auto* inputLayout = new QVBoxLayout(inputBox);
+  this->InputBox = new QGroupBox(tr("Input"));
+  auto* inputLayout = new QVBoxLayout(this->InputBox);
   this->SurfaceLabel = new QLabel(tr("No surface: File > Open, drop a file here, or pass it on the command line."));
   this->SurfaceLabel->setWordWrap(true);
   inputLayout->addWidget(this->SurfaceLabel);
-  layout->addWidget(inputBox);
+  layout->addWidget(this->InputBox);
 
   // Endpoints
-  auto* endBox = new QGroupBox(tr("Endpoints"));
-  endBox->setToolTip(tr("Click on the vessel in the 3D view to add a point: the first is the inlet, the "
+  this->EndpointBox = new QGroupBox(tr("Endpoints"));
+  this->EndpointBox->setToolTip(tr("Click on the vessel in the 3D view to add a point: the first is the inlet, the "
                         "others outlets. Drag a point to move it."));
-  auto* endLayout = new QVBoxLayout(endBox);
+  auto* endLayout = new QVBoxLayout(this->EndpointBox);
   this->EndpointTable = new QTableWidget(0, 4);
   this->EndpointTable->setHorizontalHeaderLabels({ tr("Role"), tr("X (mm)"), tr("Y (mm)"), tr("Z (mm)") });
   this->EndpointTable->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -126,7 +126,7 @@ void qFlowCenterlinePanelWidget::buildUi()
     endButtons->addWidget(button);
   }
   endLayout->addLayout(endButtons);
-  layout->addWidget(endBox);
+  layout->addWidget(this->EndpointBox);
 
   // Advanced (collapsible)
   this->AdvancedToggle = new QToolButton;
@@ -173,8 +173,8 @@ void qFlowCenterlinePanelWidget::buildUi()
   layout->addWidget(this->ErrorLabel);
 
   // Display
-  auto* displayBox = new QGroupBox(tr("Display"));
-  auto* displayLayout = new QFormLayout(displayBox);
+  this->DisplayBox = new QGroupBox(tr("Display"));
+  auto* displayLayout = new QFormLayout(this->DisplayBox);
   this->OpacitySlider = new QSlider(Qt::Horizontal);
   this->OpacitySlider->setRange(0, 100);
   this->OpacitySlider->setValue(100);
@@ -188,7 +188,7 @@ void qFlowCenterlinePanelWidget::buildUi()
   this->ShowIsobars = new QCheckBox(tr("Isobaric surfaces"));
   this->ShowIsobars->setToolTip(tr("A few surfaces of equal pressure through the lumen, coloured by pressure."));
   displayLayout->addRow(QString(), this->ShowIsobars);
-  layout->addWidget(displayBox);
+  layout->addWidget(this->DisplayBox);
   connect(this->OpacitySlider, &QSlider::valueChanged, this, [this](int value) {
     if (this->Scene)
     {
@@ -299,6 +299,14 @@ void qFlowCenterlinePanelWidget::buildUi()
     &qFlowCenterlinePanelWidget::onEndpointSelectionChanged);
   connect(this->BranchTable, &QTableWidget::itemSelectionChanged, this,
     &qFlowCenterlinePanelWidget::onBranchSelectionChanged);
+}
+
+void qFlowCenterlinePanelWidget::setInputFromHost(bool fromHost)
+{
+  this->InputFromHost = fromHost;
+  this->InputBox->setVisible(!fromHost);
+  this->EndpointBox->setVisible(!fromHost);
+  this->DisplayBox->setVisible(!fromHost);
 }
 
 void qFlowCenterlinePanelWidget::setSceneWidget(qFlowCenterlineSceneWidget* scene)
@@ -568,15 +576,25 @@ bool qFlowCenterlinePanelWidget::apply()
   {
     return false;
   }
+  this->clearError();
+  emit this->aboutToApply();
+  if (!this->errorText().isEmpty())
+  {
+    return false; // the host could not provide the input and said why
+  }
   if (!this->Surface)
   {
-    this->showError(tr("Open a vessel surface first (File > Open, or drop a file on the window)."));
+    this->showError(this->InputFromHost ? tr("Select the input model or segmentation.")
+                                        : tr("Open a vessel surface first (File > Open, or drop a file on the window)."));
     return false;
   }
   if (this->Endpoints.size() < 2)
   {
-    this->showError(tr("Place the inlet and at least one outlet: click on the vessel ends in the 3D view "
-                       "(the first point is the inlet), or load a point list."));
+    this->showError(this->InputFromHost
+        ? tr("Place the inlet and at least one outlet in the endpoint list (unselected point: inlet, "
+             "selected points: outlets).")
+        : tr("Place the inlet and at least one outlet: click on the vessel ends in the 3D view "
+             "(the first point is the inlet), or load a point list."));
     return false;
   }
   this->clearError();

@@ -3,8 +3,11 @@
 // loaded from and saved to a Slicer point list), the Advanced parameters,
 // Apply / Cancel with progress, the branch table and the exports.
 //
-// It drives a qFlowCenterlineSceneWidget given with setSceneWidget(); in
-// Slicer the same panel would drive the 3D view through MRML instead.
+// Standalone, it drives a qFlowCenterlineSceneWidget given with
+// setSceneWidget(). Inside Slicer the module widget hosts it with
+// setInputFromHost(true): MRML selectors and Slicer's views take the input,
+// endpoint and display sections, and the host fills in the surface and the
+// endpoints when aboutToApply() is emitted.
 #include "FlowCenterlinePipeline.h"
 #include "qFlowCenterlinePipelineRunner.h"
 
@@ -18,6 +21,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QGroupBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -35,6 +39,10 @@ public:
   ~qFlowCenterlinePanelWidget() override;
 
   void setSceneWidget(qFlowCenterlineSceneWidget* scene);
+
+  // Hides the input, endpoint and display sections: the host provides them.
+  void setInputFromHost(bool fromHost);
+  bool inputFromHost() const { return this->InputFromHost; }
   qFlowCenterlineSceneWidget* sceneWidget() const { return this->Scene; }
 
   // Surface: read with fc::ReadSurface, or a labelmap / segmentation turned
@@ -91,6 +99,9 @@ public:
   qFlowCenterlinePipelineRunner* runner() const { return this->Runner; }
 
 signals:
+  // Emitted by apply() before it looks at the surface and endpoints: a host
+  // sets them here, or calls showError() to stop the run.
+  void aboutToApply();
   void endpointsChanged();
   void runStarted();
   // ok: a new result is shown; otherwise cancelled or failed (error shown).
@@ -125,6 +136,10 @@ private:
   qFlowCenterlinePipelineRunner* Runner = nullptr;
   std::shared_ptr<const qFlowCenterlineRunResult> Result;
 
+  bool InputFromHost = false;
+  QGroupBox* InputBox = nullptr;
+  QGroupBox* EndpointBox = nullptr;
+  QGroupBox* DisplayBox = nullptr;
   QLabel* SurfaceLabel = nullptr;
   QTableWidget* EndpointTable = nullptr;
   QPushButton* DetectEndsButton = nullptr;

@@ -110,6 +110,12 @@ qFlowCenterlineParametersWidget::qFlowCenterlineParametersWidget(QWidget* parent
   }
   connect(this->Levels, QOverload<int>::of(&QSpinBox::valueChanged), this,
     &qFlowCenterlineParametersWidget::parametersChanged);
+  for (QCheckBox* box : { this->Retetrahedralize, this->IntersectionCheck })
+  {
+    connect(box, &QCheckBox::toggled, this, &qFlowCenterlineParametersWidget::parametersChanged);
+  }
+  connect(this->FlowModel, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    &qFlowCenterlineParametersWidget::parametersChanged);
 }
 
 fc::PipelineParameters qFlowCenterlineParametersWidget::parameters() const

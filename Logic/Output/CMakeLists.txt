@@ -4,6 +4,7 @@ add_library(FlowCenterlineOutput STATIC
   CenterlinePolyData.cxx
   Markups.cxx
   TreeJson.cxx
+  MeasurementsTable.cxx
   MeasurementsCsv.cxx
   Summary.cxx
   CenterlineOutputs.cxx

@@ -1,17 +1,17 @@
 #include "MeasurementsCsv.h"
 #include "Json.h"
+#include "MeasurementsTable.h"
 #include "TextFile.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkStringArray.h>
 
 #include <cmath>
 
 namespace fc {
 
 namespace {
-std::string Number(double value)
-{
-  return std::isfinite(value) ? FormatJsonNumber(value, true) : std::string();
-}
-
 // RFC 4180 quoting when needed.
 std::string Text(const std::string& text)
 {
@@ -27,29 +27,38 @@ std::string Text(const std::string& text)
   }
   return quoted + "\"";
 }
+
+// Undefined values (negative ids, NaN) are empty cells.
+std::string Cell(vtkAbstractArray* column, vtkIdType row)
+{
+  if (auto* ints = vtkIntArray::SafeDownCast(column))
+  {
+    const int value = ints->GetValue(row);
+    return value >= 0 ? std::to_string(value) : std::string();
+  }
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(column))
+  {
+    const double value = doubles->GetValue(row);
+    return std::isfinite(value) ? FormatJsonNumber(value, true) : std::string();
+  }
+  return Text(column->GetVariantValue(row).ToString());
+}
 } // namespace
 
 std::string FormatMeasurementsCsv(const CenterlineMeasurements& measurements)
 {
-  std::string csv =
-    "branch_id,parent_branch_id,end_outlet_id,end_outlet_name,number_of_points,length_mm,chord_mm,tortuosity,"
-    "mean_curvature_per_mm,max_curvature_per_mm,mean_torsion_per_mm,"
-    "min_radius_mm,mean_radius_mm,max_radius_mm,"
-    "min_equivalent_radius_mm,mean_equivalent_radius_mm,max_equivalent_radius_mm,"
-    "start_x_mm,start_y_mm,start_z_mm,end_x_mm,end_y_mm,end_z_mm\n";
-  for (const BranchMeasurements& m : measurements.Branches)
+  vtkSmartPointer<vtkTable> table = BuildMeasurementsTable(measurements);
+  std::string csv;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
   {
-    const double values[] = { double(m.NumberOfPoints), m.Length, m.ChordLength, m.Tortuosity, m.MeanCurvature,
-      m.MaxCurvature, m.MeanTorsion, m.MinRadius, m.MeanRadius, m.MaxRadius, m.MinEquivalentRadius,
-      m.MeanEquivalentRadius, m.MaxEquivalentRadius, m.StartPoint.x(), m.StartPoint.y(), m.StartPoint.z(),
-      m.EndPoint.x(), m.EndPoint.y(), m.EndPoint.z() };
-    csv += std::to_string(m.BranchId) + ",";
-    csv += (m.ParentBranchId >= 0 ? std::to_string(m.ParentBranchId) : std::string()) + ",";
-    csv += (m.EndBoundaryId >= 0 ? std::to_string(m.EndBoundaryId) : std::string()) + ",";
-    csv += Text(m.EndBoundaryName);
-    for (double v : values)
+    csv += (c ? "," : "") + std::string(table->GetColumnName(c));
+  }
+  csv += "\n";
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
     {
-      csv += "," + Number(v);
+      csv += (c ? "," : "") + Cell(table->GetColumn(c), r);
     }
     csv += "\n";
   }
