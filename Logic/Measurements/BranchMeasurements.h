@@ -11,8 +11,12 @@ namespace fc {
 
 struct MeasurementOptions {
   // Curvature and torsion are fitted over +/- WindowRadiusFactor * (median
-  // radius of the branch) of arc length around each point.
-  double WindowRadiusFactor = 1.0;
+  // radius of the branch) of arc length around each point. Two radii: the
+  // spline through the isobar centers ripples at their spacing (a fraction of
+  // a radius), which a window of one radius passes on as +/- 10 % curvature.
+  // The price: a bend reads slightly flat, by ~1 % where curvature x window
+  // is 0.4 and ~4 % where it is 0.8 (a bend radius of 2.5 vessel radii).
+  double WindowRadiusFactor = 2.0;
   // Bifurcation directions: chords from this many (parent median) radii to
   // twice as many away from the junction.
   double BifurcationDirectionRadii = 1.5;

@@ -9,10 +9,16 @@ namespace fc {
 namespace {
 // Fewer samples than this make the cubic fit interpolate noise.
 constexpr int MinimumSamplesPerFit = 7;
-// Below this turning angle over the window the osculating plane, and so the
-// torsion, is undefined; report 0 rather than amplified noise.
-constexpr double MinimumTurningAngle = 1e-3;
-constexpr double TorsionWindowFactor = 2.5;
+// Below this turning angle (radians) over the window the osculating plane,
+// and so the torsion, is undefined; report 0 rather than amplified noise.
+// (A straight trunk through isobar centers turns by ~0.005 over two radii and
+// read torsions of +/- 0.1 /mm at 1e-3.)
+constexpr double MinimumTurningAngle = 0.02;
+constexpr double TorsionWindowFactor = 2.0;
+// Epanechnikov weights 1 - (d / (EdgeWeightPad * D))^2, D the farthest sample
+// of the fit: the fit leans on the samples near the point, and the farthest
+// ones still count a little (the fit needs them when the window was widened).
+constexpr double EdgeWeightPad = 1.05;
 } // namespace
 
 std::vector<double> CumulativeArcLength(const std::vector<Eigen::Vector3d>& points)
@@ -31,8 +37,11 @@ struct LocalDerivatives {
   Eigen::Vector3d D1 = Eigen::Vector3d::Zero(), D2 = Eigen::Vector3d::Zero(), D3 = Eigen::Vector3d::Zero();
 };
 
-// Least-squares cubic through the samples within arc length [s_i - h, s_i + h]
-// (slid inwards at the ends, widened to MinimumSamplesPerFit samples).
+// Weighted least-squares cubic through the samples within arc length
+// [s_i - h, s_i + h] (slid inwards at the ends, widened to
+// MinimumSamplesPerFit samples). The tapering weights damp the ripple a spline
+// through noisy nodes leaves far better than equal weights over a window of
+// the same width, which let each sample jump in and out of the fit.
 LocalDerivatives FitDerivatives(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& s, int i, double h)
 {
   const int n = static_cast<int>(points.size());
@@ -69,13 +78,14 @@ LocalDerivatives FitDerivatives(const std::vector<Eigen::Vector3d>& points, cons
   for (int j = lo; j <= hi; ++j)
   {
     const double u = (s[j] - s[i]) / scale; // in [-1, 1], for conditioning
-    double power = 1;
+    const double rootWeight = std::sqrt(1.0 - (u / EdgeWeightPad) * (u / EdgeWeightPad));
+    double power = rootWeight;
     for (int k = 0; k <= degree; ++k)
     {
       vandermonde(j - lo, k) = power;
       power *= u;
     }
-    values.row(j - lo) = (points[j] - points[i]).transpose();
+    values.row(j - lo) = rootWeight * (points[j] - points[i]).transpose();
   }
   const Eigen::MatrixXd c = vandermonde.colPivHouseholderQr().solve(values);
   result.Degree = degree;

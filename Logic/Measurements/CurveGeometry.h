@@ -1,9 +1,10 @@
 #pragma once
 // Differential geometry of a sampled smooth curve: unit tangent, curvature and
-// torsion at every sample. Derivatives come from a least-squares cubic fit of
-// x(s), y(s), z(s) over a window of arc length around each sample, which is
-// far less sensitive to sampling noise than three-point differences (torsion
-// needs a third derivative).
+// torsion at every sample. Derivatives come from a weighted least-squares
+// cubic fit of x(s), y(s), z(s) over a window of arc length around each
+// sample (weights tapering from the sample outwards), which is far less
+// sensitive to sampling noise than three-point differences (torsion needs a
+// third derivative, and is fitted over a window twice as wide).
 #include <Eigen/Core>
 #include <vector>
 

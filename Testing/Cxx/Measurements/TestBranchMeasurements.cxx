@@ -17,7 +17,7 @@ int main()
     FC_CHECK_NEAR(m.MeanTorsion, 0.0, 1e-12);
     FC_CHECK_NEAR(m.MeanEquivalentRadius, 3.0, 1e-12);
     FC_CHECK_NEAR(m.MinRadius, 2.85, 1e-12);
-    FC_CHECK_NEAR(m.FitWindowHalfWidth, 3.0, 1e-12);
+    FC_CHECK_NEAR(m.FitWindowHalfWidth, 2 * 3.0, 1e-12); // two radii by default
     FC_CHECK(m.EndBoundaryId == fc::FirstOutletId && m.EndBoundaryName == "outlet 1");
     FC_CHECK(m.ParentBranchId == -1 && m.ChildBranchIds.empty());
     FC_CHECK((m.EndPoint - Eigen::Vector3d(0, 0, 40)).norm() < 1e-12);

@@ -2,10 +2,13 @@
 // measurements) on phantoms with analytic answers, on a coarse mesh:
 //   stenosis  70 % diameter reduction reads 70 % +- 5 %;
 //   Y         a healthy bifurcation (calibre step at the junction) reads ~0 %;
-//   helix     curvature R / (R^2 + c^2) and torsion c / (R^2 + c^2) within 5 %;
-//   torus     curvature 1 / bend radius within 5 %, torsion ~0.
+//   helix     curvature R / (R^2 + c^2) and torsion c / (R^2 + c^2) within 5 %
+//             at every point away from the ends;
+//   torus     curvature 1 / bend radius within 5 % at every point away from
+//             the ends, torsion within 5 % of the curvature of 0.
 // Argument: stenosis | y | helix | torus.
 #include "FlowCenterlinePipeline.h"
+#include "BranchMeasurements.h"
 #include "BranchingPhantoms.h"
 #include "CurveGeometry.h"
 #include "TubePhantoms.h"
@@ -26,49 +29,60 @@ fc::PipelineResult RunPipeline(const fc::Phantom& phantom, double cellsAcrossDia
 }
 
 // Curvature and torsion of the single branch, compared with the analytic
-// values away from the ends (two fit windows in from each end): the branch
-// means, and the values averaged over one fit window around every point.
-int CheckCurveGeometry(const fc::PipelineResult& result, double curvature, double torsion, double torsionTolerance)
+// values at every point away from the ends (1.5 fit windows, and at least two
+// radii, in from each end: there the fit is one-sided and the cap is near),
+// and the branch means. Torsion is compared as a fraction of the torsion, or
+// of the curvature for a plane curve (torsion 0).
+int CheckCurveGeometry(const fc::PipelineResult& result, double curvature, double torsion, double tolerance)
 {
   FC_CHECK(result.Measurements.Branches.size() == 1);
   const fc::BranchMeasurements& m = result.Measurements.Branches[0];
-  const std::vector<double> s = fc::CumulativeArcLength(result.Centerline.Branches[0].Points);
+  const fc::CenterlineBranch& branch = result.Centerline.Branches[0];
+  const std::vector<double> s = fc::CumulativeArcLength(branch.Points);
+  const double margin = std::max(1.5 * m.FitWindowHalfWidth, 2 * fc::BranchScaleRadius(branch));
+  const double torsionScale = torsion > 0 ? torsion : curvature;
   double worstCurvature = 0, worstTorsion = 0, worstLocalCurvature = 0, worstLocalTorsion = 0;
   int count = 0;
   for (size_t i = 0; i < s.size(); ++i)
   {
-    if (s[i] < 2 * m.FitWindowHalfWidth || s[i] > s.back() - 2 * m.FitWindowHalfWidth)
+    if (s[i] < margin || s[i] > s.back() - margin)
     {
       continue;
     }
     ++count;
     worstCurvature = std::max(worstCurvature, std::fabs(m.Curvature[i] - curvature) / curvature);
-    worstTorsion = std::max(worstTorsion, std::fabs(m.Torsion[i] - torsion));
-    // Torsion over one fit window: the spline through the isobar centers
-    // ripples at the node spacing, which the third derivative amplifies.
+    worstTorsion = std::max(worstTorsion, std::fabs(m.Torsion[i] - torsion) / torsionScale);
+    // Averaged over one fit window (of the points checked), for comparison
+    // with the pointwise values.
     double sum = 0, curvatureSum = 0;
     int n = 0;
     for (size_t j = 0; j < s.size(); ++j)
     {
-      if (std::fabs(s[j] - s[i]) <= m.FitWindowHalfWidth) { sum += m.Torsion[j]; curvatureSum += m.Curvature[j]; ++n; }
+      if (std::fabs(s[j] - s[i]) <= m.FitWindowHalfWidth && s[j] >= margin && s[j] <= s.back() - margin)
+      {
+        sum += m.Torsion[j];
+        curvatureSum += m.Curvature[j];
+        ++n;
+      }
     }
-    worstLocalTorsion = std::max(worstLocalTorsion, std::fabs(sum / n - torsion));
+    worstLocalTorsion = std::max(worstLocalTorsion, std::fabs(sum / n - torsion) / torsionScale);
     worstLocalCurvature = std::max(worstLocalCurvature, std::fabs(curvatureSum / n - curvature) / curvature);
   }
+  std::printf("fit window +/- %.2f mm, %d points checked (%.2f mm from each end)\n", m.FitWindowHalfWidth, count,
+    margin);
   std::printf("curvature: mean %.5f /mm (true %.5f, error %.2f %%), worst error pointwise %.2f %%, over one window "
-              "%.2f %% (%d points)\n", m.MeanCurvature, curvature, 100 * std::fabs(m.MeanCurvature - curvature) / curvature,
-    100 * worstCurvature, 100 * worstLocalCurvature, count);
-  const double torsionScale = torsion > 0 ? torsion : curvature;
-  std::printf("torsion: mean %.5f /mm (true %.5f), worst deviation pointwise %.5f /mm (%.2f %%), over one window "
-              "%.5f /mm (%.2f %%) (%% of %s)\n", m.MeanTorsion, torsion, worstTorsion, 100 * worstTorsion / torsionScale,
-    worstLocalTorsion, 100 * worstLocalTorsion / torsionScale, torsion > 0 ? "the torsion" : "the curvature");
+              "%.2f %%\n", m.MeanCurvature, curvature, 100 * std::fabs(m.MeanCurvature - curvature) / curvature,
+    100 * worstCurvature, 100 * worstLocalCurvature);
+  std::printf("torsion: mean %.5f /mm (true %.5f), worst error pointwise %.2f %%, over one window %.2f %% (%% of %s)\n",
+    m.MeanTorsion, torsion, 100 * worstTorsion, 100 * worstLocalTorsion,
+    torsion > 0 ? "the torsion" : "the curvature");
   FC_CHECK(count > 10);
-  FC_CHECK_NEAR(m.MeanCurvature, curvature, 0.05 * curvature);
-  // Pointwise values ripple with the spacing of the isobar centers the spline
-  // passes through; what a user reads is the value over a fit window.
-  FC_CHECK(worstLocalCurvature <= 0.05);
-  FC_CHECK_NEAR(m.MeanTorsion, torsion, torsionTolerance);
-  FC_CHECK(worstLocalTorsion <= torsionTolerance);
+  FC_CHECK_NEAR(m.MeanCurvature, curvature, tolerance * curvature);
+  FC_CHECK_NEAR(m.MeanTorsion, torsion, tolerance * torsionScale);
+  FC_CHECK(worstCurvature <= tolerance);
+  FC_CHECK(worstTorsion <= tolerance);
+  FC_CHECK(worstLocalCurvature <= tolerance);
+  FC_CHECK(worstLocalTorsion <= tolerance);
   return EXIT_SUCCESS;
 }
 } // namespace
@@ -105,9 +119,10 @@ int main(int argc, char** argv)
     const fc::BifurcationMeasurements& b = result.Measurements.Bifurcations[0];
     for (const fc::BranchMeasurements& branch : result.Measurements.Branches)
     {
-      std::printf("branch %d (parent %d): length %.2f from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f)\n", branch.BranchId,
-        branch.ParentBranchId, branch.Length, branch.StartPoint.x(), branch.StartPoint.y(), branch.StartPoint.z(),
-        branch.EndPoint.x(), branch.EndPoint.y(), branch.EndPoint.z());
+      std::printf("branch %d (parent %d): length %.2f from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f), curvature mean "
+                  "%.4f max %.4f /mm\n", branch.BranchId, branch.ParentBranchId, branch.Length, branch.StartPoint.x(),
+        branch.StartPoint.y(), branch.StartPoint.z(), branch.EndPoint.x(), branch.EndPoint.y(), branch.EndPoint.z(),
+        branch.MeanCurvature, branch.MaxCurvature);
     }
     std::printf("Y angles: daughter-parent %.1f, %.1f (true 30), between daughters %.1f (true 60)\n",
       b.DaughterParentAngles[0], b.DaughterParentAngles[1], b.DaughterPairAngles[0]);
@@ -123,14 +138,14 @@ int main(int argc, char** argv)
     const fc::Phantom phantom = fc::MakeHelixTube(1.5, R, pitch, 1.5, 24);
     const fc::PipelineResult result = RunPipeline(phantom, 6);
     const double curvature = R / (R * R + c * c), torsion = c / (R * R + c * c);
-    return CheckCurveGeometry(result, curvature, torsion, 0.05 * torsion);
+    return CheckCurveGeometry(result, curvature, torsion, 0.05);
   }
   if (which == "torus")
   {
     const fc::Phantom phantom = fc::MakeTorusTube(2.0, 10.0, M_PI, 24);
     const fc::PipelineResult result = RunPipeline(phantom, 6);
-    // A plane curve: torsion 0, tolerance 5 % of the curvature.
-    return CheckCurveGeometry(result, 0.1, 0.0, 0.005);
+    // A plane curve: torsion 0, within 5 % of the curvature.
+    return CheckCurveGeometry(result, 0.1, 0.0, 0.05);
   }
   std::fprintf(stderr, "unknown case %s\n", which.c_str());
   return EXIT_FAILURE;

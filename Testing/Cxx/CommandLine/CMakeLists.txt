@@ -1,0 +1,40 @@
+# flowcenterline path and report as a user runs them: the Y phantom is
+# extracted once (a fixture), then each command and its bad input.
+if(NOT TARGET flowcenterline OR NOT TARGET FlowCenterlineOutput)
+  return()
+endif()
+
+add_executable(CheckCommandLineOutput CheckCommandLineOutput.cxx)
+target_link_libraries(CheckCommandLineOutput PRIVATE FlowCenterlineOutput VTK::IOXML VTK::IOImage)
+target_include_directories(CheckCommandLineOutput PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(CheckCommandLineOutput PRIVATE
+  FLOWCENTERLINE_SHARED_DATA_DIR="${FLOWCENTERLINE_SHARED_DATA_DIR}"
+  FLOWCENTERLINE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Output")
+
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/Output)
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/CommandLineRuns.sh)
+set(schema ${PROJECT_SOURCE_DIR}/Resources/Schema/path-v1.json)
+find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+set(xvfbRun "")
+if(XVFB_RUN_EXECUTABLE)
+  set(xvfbRun ${XVFB_RUN_EXECUTABLE})
+endif()
+
+set(checks extract path path-errors)
+# The report needs the rendering modules (see CommandLine/ReportCommand.cxx).
+if(TARGET FlowCenterlineReport)
+  list(APPEND checks report)
+endif()
+foreach(check ${checks})
+  add_test(NAME CommandLine.${check}
+    COMMAND bash ${script} ${check} $<TARGET_FILE:flowcenterline> $<TARGET_FILE:CheckCommandLineOutput>
+      ${schema} ${scratch}/${check} ${xvfbRun})
+  set_tests_properties(CommandLine.${check} PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 LABELS "CommandLine")
+  if(check STREQUAL "extract")
+    set_tests_properties(CommandLine.${check} PROPERTIES FIXTURES_SETUP CommandLineExtract)
+  else()
+    # One at a time: path and path-errors both list the extract folder.
+    set_tests_properties(CommandLine.${check} PROPERTIES FIXTURES_REQUIRED CommandLineExtract
+      RESOURCE_LOCK CommandLineExtractFolder)
+  endif()
+endforeach()
