@@ -1,7 +1,7 @@
 #pragma once
 // A rendered picture is there, has the expected size and is not blank: the
 // grey level varies (standard deviation > 5) and more than 1 % of the pixels
-// are not white — the criterion TestReport applies to the same pictures.
+// are not white — the check of TestReport and of the report command test.
 #include "TestingMacros.h"
 
 #include <vtkDataArray.h>
