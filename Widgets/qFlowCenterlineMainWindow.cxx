@@ -7,6 +7,7 @@
 #include "Errors.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QCloseEvent>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -18,6 +19,7 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 
 namespace {
 
@@ -32,6 +34,11 @@ qFlowCenterlineMainWindow::qFlowCenterlineMainWindow(QWidget* parent)
   : QMainWindow(parent)
 {
   this->setWindowTitle(tr("Flow Centerline"));
+  this->RepaintTimer = new QTimer(this);
+  this->RepaintTimer->setSingleShot(true);
+  connect(this->RepaintTimer, &QTimer::timeout, this, [this]() {
+    QCoreApplication::postEvent(this, new QEvent(QEvent::UpdateRequest), Qt::LowEventPriority);
+  });
   this->setAcceptDrops(true);
 
   auto* splitter = new QSplitter(Qt::Horizontal);
@@ -110,7 +117,7 @@ bool qFlowCenterlineMainWindow::openFile(const QString& path)
 
 void qFlowCenterlineMainWindow::saveWindowScreenshot(const QString& path)
 {
-  this->Scene->render();
+  this->Scene->renderNow();
   const QImage image = this->grab().toImage();
   fc::AtomicFile output(path.toStdString());
   if (image.isNull() || !image.save(QString::fromStdString(output.TemporaryPath()), "PNG"))
@@ -119,6 +126,33 @@ void qFlowCenterlineMainWindow::saveWindowScreenshot(const QString& path)
       ": check the folder exists and is writable");
   }
   output.Commit();
+}
+
+bool qFlowCenterlineMainWindow::event(QEvent* event)
+{
+  if (event->type() != QEvent::UpdateRequest)
+  {
+    return QMainWindow::event(event);
+  }
+  // With the 3D view inside, every repaint composes the whole window through
+  // OpenGL: 20-90 ms with a software OpenGL on a loaded machine. Some widgets
+  // repaint at once (a progress bar whose value moves, a pressed button), so
+  // one progress update could chain two or three of them and hold the event
+  // loop for 100 ms or more. Repaints closer than MinRepaintIntervalMs are
+  // folded into one a little later; the dirty regions wait for it.
+  const qint64 since = this->SinceRepaint.isValid() ? this->SinceRepaint.elapsed() : MinRepaintIntervalMs;
+  if (since < MinRepaintIntervalMs)
+  {
+    if (!this->RepaintTimer->isActive())
+    {
+      this->RepaintTimer->start(static_cast<int>(MinRepaintIntervalMs - since));
+    }
+    return true;
+  }
+  this->RepaintTimer->stop();
+  const bool handled = QMainWindow::event(event);
+  this->SinceRepaint.start();
+  return handled;
 }
 
 void qFlowCenterlineMainWindow::dragEnterEvent(QDragEnterEvent* event)

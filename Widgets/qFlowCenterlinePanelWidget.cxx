@@ -628,8 +628,12 @@ void qFlowCenterlinePanelWidget::onProgress(const QString& stage, double fractio
 {
   if (this->Runner->isRunning())
   {
+    // QProgressBar::setValue repaints at once, which redraws a window with
+    // OpenGL views in it synchronously; deferred, bar and label repaint in one pass.
+    this->Progress->setUpdatesEnabled(false);
     this->Progress->setValue(static_cast<int>(std::lround(1000 * fraction)));
     this->Progress->setFormat(tr("%p% %1").arg(stage));
+    this->Progress->setUpdatesEnabled(true);
     this->ProgressLabel->setText(detail.isEmpty() ? stage : stage + QStringLiteral(": ") + detail);
   }
 }

@@ -7,10 +7,22 @@
 
 #include <QPointer>
 #include <QThread>
+#include <QTimer>
 
 #include <algorithm>
-#include <chrono>
 #include <exception>
+#include <mutex>
+
+// The worker writes its latest progress here and posts one queued call
+// until the owner's thread has taken it: a fast stage cannot flood the event
+// loop, and the last update is never lost.
+struct qFlowCenterlineProgressMailbox {
+  std::mutex Mutex;
+  std::string Stage;
+  std::string Detail;
+  double Fraction = 0;
+  bool Posted = false; // a queued call is on its way
+};
 
 namespace {
 
@@ -35,7 +47,11 @@ vtkSmartPointer<vtkPolyData> DisplayIsobars(const fc::PipelineResult& result, in
 
 qFlowCenterlinePipelineRunner::qFlowCenterlinePipelineRunner(QObject* parent)
   : QObject(parent)
+  , ProgressTimer(new QTimer(this))
 {
+  this->ProgressTimer->setSingleShot(true);
+  connect(this->ProgressTimer, &QTimer::timeout, this, &qFlowCenterlinePipelineRunner::deliverProgress);
+  this->ProgressClock.start();
 }
 
 qFlowCenterlinePipelineRunner::~qFlowCenterlinePipelineRunner()
@@ -70,36 +86,32 @@ bool qFlowCenterlinePipelineRunner::start(vtkPolyData* surface, const fc::Pipeli
   QPointer<qFlowCenterlinePipelineRunner> self(this);
   const int isobarLevels = this->DisplayIsobarLevels;
 
-  // Progress is throttled in the worker: one queued signal per change of
-  // stage or detail, or per 0.5 % of the run, at most every 100 ms within a stage.
-  auto lastStage = std::make_shared<std::string>();
-  auto lastDetail = std::make_shared<std::string>();
-  auto lastFraction = std::make_shared<double>(-1.0);
-  auto lastTime = std::make_shared<std::chrono::steady_clock::time_point>();
-  pipeline->SetProgressCallback([self, lastStage, lastDetail, lastFraction, lastTime, cancelRequested, pipelinePointer](
+  auto mailbox = std::make_shared<qFlowCenterlineProgressMailbox>();
+  this->Mailbox = mailbox;
+  this->LastProgressMs = -1;
+  pipeline->SetProgressCallback([self, mailbox, cancelRequested, pipelinePointer](
                                   const std::string& stage, double fraction, const std::string& detail) {
     if (cancelRequested->load())
     {
       pipelinePointer->Cancel();
     }
-    const auto now = std::chrono::steady_clock::now();
-    const bool changed = stage != *lastStage || detail != *lastDetail || fraction - *lastFraction >= 0.005;
-    if (!changed || (stage == *lastStage && now - *lastTime < std::chrono::milliseconds(100)))
     {
-      return;
+      std::lock_guard<std::mutex> lock(mailbox->Mutex);
+      mailbox->Stage = stage;
+      mailbox->Detail = detail;
+      mailbox->Fraction = fraction;
+      if (mailbox->Posted)
+      {
+        return;
+      }
+      mailbox->Posted = true;
     }
-    *lastStage = stage;
-    *lastDetail = detail;
-    *lastFraction = fraction;
-    *lastTime = now;
-    const QString qStage = QString::fromStdString(stage);
-    const QString qDetail = QString::fromStdString(detail);
     QMetaObject::invokeMethod(
       self.data(),
-      [self, qStage, fraction, qDetail]() {
-        if (self)
+      [self, mailbox]() {
+        if (self && self->Mailbox == mailbox)
         {
-          emit self->progressChanged(qStage, fraction, qDetail);
+          self->onProgressPosted();
         }
       },
       Qt::QueuedConnection);
@@ -177,9 +189,47 @@ void qFlowCenterlinePipelineRunner::cancel()
   }
 }
 
+void qFlowCenterlinePipelineRunner::onProgressPosted()
+{
+  if (this->ProgressTimer->isActive())
+  {
+    return; // the timer delivers the latest
+  }
+  const qint64 since = this->ProgressClock.elapsed() - this->LastProgressMs;
+  if (this->LastProgressMs < 0 || since >= ProgressIntervalMs)
+  {
+    this->deliverProgress();
+  }
+  else
+  {
+    this->ProgressTimer->start(static_cast<int>(ProgressIntervalMs - since));
+  }
+}
+
+void qFlowCenterlinePipelineRunner::deliverProgress()
+{
+  if (!this->Mailbox || !this->Thread)
+  {
+    return;
+  }
+  QString stage, detail;
+  double fraction = 0;
+  {
+    std::lock_guard<std::mutex> lock(this->Mailbox->Mutex);
+    stage = QString::fromStdString(this->Mailbox->Stage);
+    detail = QString::fromStdString(this->Mailbox->Detail);
+    fraction = this->Mailbox->Fraction;
+    this->Mailbox->Posted = false;
+  }
+  this->LastProgressMs = this->ProgressClock.elapsed();
+  emit this->progressChanged(stage, fraction, detail);
+}
+
 void qFlowCenterlinePipelineRunner::onWorkerDone(
   Outcome outcome, const QString& message, std::shared_ptr<qFlowCenterlineRunResult> result)
 {
+  this->ProgressTimer->stop(); // progress after the end would be stale
+  this->Mailbox.reset();
   if (this->Thread)
   {
     this->Thread->wait(); // the lambda has returned; this is immediate

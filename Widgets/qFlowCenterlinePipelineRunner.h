@@ -1,9 +1,12 @@
 #pragma once
 // Runs fc::FlowCenterlinePipeline in a worker thread so the window stays
-// responsive. Progress arrives as queued signals in the owner's thread;
-// cancel() stops the run at the pipeline's next check.
+// responsive. Progress arrives as signals in the owner's thread, coalesced:
+// at most one every ProgressIntervalMs, always the latest (each update
+// repaints the window, which costs tens of milliseconds with a software
+// OpenGL). cancel() stops the run at the pipeline's next check.
 #include "FlowCenterlinePipeline.h"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 
@@ -14,6 +17,8 @@
 #include <memory>
 
 class QThread;
+class QTimer;
+struct qFlowCenterlineProgressMailbox;
 
 // What a successful run leaves for display and export.
 struct qFlowCenterlineRunResult {
@@ -26,6 +31,9 @@ struct qFlowCenterlineRunResult {
 class qFlowCenterlinePipelineRunner : public QObject {
   Q_OBJECT
 public:
+  // Shortest time between two progressChanged signals.
+  static constexpr int ProgressIntervalMs = 100;
+
   explicit qFlowCenterlinePipelineRunner(QObject* parent = nullptr);
   ~qFlowCenterlinePipelineRunner() override; // cancels and waits for a running job
 
@@ -57,6 +65,8 @@ signals:
 private:
   enum class Outcome { Succeeded, Failed, Cancelled };
   void onWorkerDone(Outcome outcome, const QString& message, std::shared_ptr<qFlowCenterlineRunResult> result);
+  void onProgressPosted();
+  void deliverProgress();
 
   QThread* Thread = nullptr;
   std::shared_ptr<fc::FlowCenterlinePipeline> Pipeline;
@@ -65,4 +75,9 @@ private:
   std::shared_ptr<std::atomic<bool>> CancelRequested;
   std::shared_ptr<const qFlowCenterlineRunResult> Result;
   int DisplayIsobarLevels = 12;
+  // The worker's latest progress, taken by the owner's thread.
+  std::shared_ptr<qFlowCenterlineProgressMailbox> Mailbox;
+  QTimer* ProgressTimer = nullptr; // waits out ProgressIntervalMs
+  QElapsedTimer ProgressClock;
+  qint64 LastProgressMs = -1; // on ProgressClock, of the last signal
 };

@@ -4,6 +4,7 @@
 #include "CenterlinePolyData.h"
 #include "Errors.h"
 
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -13,6 +14,7 @@
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLookupTable.h>
@@ -51,6 +53,7 @@ struct qFlowCenterlineSceneWidget::Internals {
   vtkSmartPointer<vtkActor> IsobarActor;
   bool IsobarsVisible = false;
   double TubeRadius = 0.1;
+  bool ResultShadersReady = false;
 
   vtkSmartPointer<vtkInteractorStyle> Style;
   int DraggedEndpoint = -1;
@@ -136,6 +139,12 @@ bool FiniteRange(vtkDataArray* array, double range[2])
   return true;
 }
 
+// Tubes around the lines coloured by the point array "Pressure" or "Radius"
+// ("EquivalentRadius" when there is no "Radius").
+vtkSmartPointer<vtkActor> ColoredTubeActor(vtkPolyData* lines, double radius, bool byPressure);
+// Half-transparent surfaces coloured by the cell array "Pressure".
+vtkSmartPointer<vtkActor> IsobarActor(vtkPolyData* isobars);
+
 // Blue (low) to red (high), saturated: easy to tell from the grey surface.
 vtkSmartPointer<vtkLookupTable> RainbowTable(const double range[2])
 {
@@ -149,6 +158,68 @@ vtkSmartPointer<vtkLookupTable> RainbowTable(const double range[2])
   return table;
 }
 
+vtkSmartPointer<vtkActor> ColoredTubeActor(vtkPolyData* lines, double radius, bool byPressure)
+{
+  auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
+  tubes->SetInputData(lines);
+  tubes->SetRadius(radius);
+  tubes->SetNumberOfSides(16);
+  tubes->CappingOn();
+
+  const char* arrayName = byPressure ? "Pressure" : "Radius";
+  vtkDataArray* array = lines->GetPointData()->GetArray(arrayName);
+  if (!array && !byPressure)
+  {
+    arrayName = "EquivalentRadius";
+    array = lines->GetPointData()->GetArray(arrayName);
+  }
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(tubes->GetOutputPort());
+  double range[2];
+  if (array && FiniteRange(array, range))
+  {
+    mapper->SetLookupTable(RainbowTable(range));
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(arrayName);
+    mapper->SetScalarRange(range);
+    mapper->UseLookupTableScalarRangeOn();
+    mapper->ScalarVisibilityOn();
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+  }
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(1.0, 0.8, 0.0);
+  actor->PickableOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> IsobarActor(vtkPolyData* isobars)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(isobars);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(copy);
+  double range[2];
+  if (FiniteRange(copy->GetCellData()->GetArray("Pressure"), range))
+  {
+    mapper->SetLookupTable(RainbowTable(range));
+    mapper->SetScalarModeToUseCellFieldData();
+    mapper->SelectColorArray("Pressure");
+    mapper->SetScalarRange(range);
+    mapper->UseLookupTableScalarRangeOn();
+    mapper->ScalarVisibilityOn();
+  }
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetOpacity(0.5);
+  actor->GetProperty()->BackfaceCullingOff();
+  actor->PickableOff();
+  return actor;
+}
+
 } // namespace
 
 qFlowCenterlineSceneWidget::qFlowCenterlineSceneWidget(QWidget* parent)
@@ -160,6 +231,10 @@ qFlowCenterlineSceneWidget::qFlowCenterlineSceneWidget(QWidget* parent)
   this->View = new QVTKOpenGLNativeWidget(this);
   layout->addWidget(this->View);
   this->setMinimumSize(320, 240);
+  this->RenderTimer = new QTimer(this);
+  this->RenderTimer->setSingleShot(true);
+  this->RenderTimer->setInterval(0);
+  connect(this->RenderTimer, &QTimer::timeout, this, &qFlowCenterlineSceneWidget::renderNow);
 
   Internals& d = *this->Internal;
   this->View->setRenderWindow(d.Window);
@@ -167,8 +242,10 @@ qFlowCenterlineSceneWidget::qFlowCenterlineSceneWidget(QWidget* parent)
   d.Window->SetAlphaBitPlanes(1);
   d.Window->SetMultiSamples(0);
   d.Renderer->SetBackground(0.10, 0.10, 0.12);
-  d.Renderer->SetUseDepthPeeling(1);
-  d.Renderer->SetMaximumNumberOfPeels(8);
+  // Plain alpha blending, no depth peeling: with a software OpenGL, 8 peels
+  // made every frame with the see-through surface cost ~100 ms (20-30 ms
+  // now), and one see-through surface over opaque tubes needs no sorting.
+  d.Renderer->SetUseDepthPeeling(0);
 
   vtkRenderWindowInteractor* interactor = d.Window->GetInteractor();
   auto style = vtkSmartPointer<EndpointInteractorStyle>::New();
@@ -381,39 +458,7 @@ void qFlowCenterlineSceneWidget::updateCenterlineActor()
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     d.TubeRadius = 0.2 * radii[radii.size() / 2];
   }
-  auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
-  tubes->SetInputData(lines);
-  tubes->SetRadius(d.TubeRadius);
-  tubes->SetNumberOfSides(16);
-  tubes->CappingOn();
-
-  const char* arrayName = this->Coloring == ColorBy::Pressure ? "Pressure" : "Radius";
-  vtkDataArray* array = lines->GetPointData()->GetArray(arrayName);
-  if (!array && this->Coloring == ColorBy::Radius)
-  {
-    arrayName = "EquivalentRadius";
-    array = lines->GetPointData()->GetArray(arrayName);
-  }
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(tubes->GetOutputPort());
-  double range[2];
-  if (array && FiniteRange(array, range))
-  {
-    mapper->SetLookupTable(RainbowTable(range));
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray(arrayName);
-    mapper->SetScalarRange(range);
-    mapper->UseLookupTableScalarRangeOn();
-    mapper->ScalarVisibilityOn();
-  }
-  else
-  {
-    mapper->ScalarVisibilityOff();
-  }
-  d.CenterlineActor = vtkSmartPointer<vtkActor>::New();
-  d.CenterlineActor->SetMapper(mapper);
-  d.CenterlineActor->GetProperty()->SetColor(1.0, 0.8, 0.0);
-  d.CenterlineActor->PickableOff();
+  d.CenterlineActor = ColoredTubeActor(lines, d.TubeRadius, this->Coloring == ColorBy::Pressure);
   d.Renderer->AddActor(d.CenterlineActor);
 }
 
@@ -478,25 +523,7 @@ void qFlowCenterlineSceneWidget::setIsobars(vtkPolyData* isobars)
   }
   if (isobars && isobars->GetNumberOfCells() > 0)
   {
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(isobars);
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(copy);
-    double range[2];
-    if (FiniteRange(copy->GetCellData()->GetArray("Pressure"), range))
-    {
-      mapper->SetLookupTable(RainbowTable(range));
-      mapper->SetScalarModeToUseCellFieldData();
-      mapper->SelectColorArray("Pressure");
-      mapper->SetScalarRange(range);
-      mapper->UseLookupTableScalarRangeOn();
-      mapper->ScalarVisibilityOn();
-    }
-    d.IsobarActor = vtkSmartPointer<vtkActor>::New();
-    d.IsobarActor->SetMapper(mapper);
-    d.IsobarActor->GetProperty()->SetOpacity(0.5);
-    d.IsobarActor->GetProperty()->BackfaceCullingOff();
-    d.IsobarActor->PickableOff();
+    d.IsobarActor = IsobarActor(isobars);
     d.IsobarActor->SetVisibility(d.IsobarsVisible);
     d.Renderer->AddActor(d.IsobarActor);
   }
@@ -517,6 +544,10 @@ void qFlowCenterlineSceneWidget::setIsobarsVisible(bool visible)
 void qFlowCenterlineSceneWidget::clearResult()
 {
   Internals& d = *this->Internal;
+  if (!d.HasCenterline && !d.CenterlineActor && !d.HighlightActor && !d.IsobarActor)
+  {
+    return; // nothing shown: no frame to draw (Apply calls this every time)
+  }
   d.HasCenterline = false;
   d.Centerline = fc::CenterlineResult();
   this->HighlightedBranch = -1;
@@ -640,16 +671,89 @@ bool qFlowCenterlineSceneWidget::handleMouseEvent(unsigned long eventId, int x, 
 
 void qFlowCenterlineSceneWidget::render()
 {
-  if (this->View->isVisible())
+  if (!this->RenderTimer->isActive())
   {
-    this->View->renderWindow()->Render();
+    this->RenderTimer->start();
   }
+}
+
+void qFlowCenterlineSceneWidget::renderNow()
+{
+  this->RenderTimer->stop();
+  if (!this->View->isVisible())
+  {
+    return;
+  }
+  this->View->renderWindow()->Render();
+  if (!this->Internal->ResultShadersReady && this->Internal->Surface)
+  {
+    QTimer::singleShot(0, this, &qFlowCenterlineSceneWidget::prepareResultShaders);
+  }
+}
+
+void qFlowCenterlineSceneWidget::prepareResultShaders()
+{
+  // The first frame with coloured tubes, isobars and a see-through surface
+  // compiles their shaders: 150-300 ms with a software OpenGL on a loaded
+  // machine. Done once here, in a pass of its own after the surface is first
+  // shown, the frame that shows a result costs what any frame costs.
+  Internals& d = *this->Internal;
+  if (d.ResultShadersReady || !d.Surface || !this->View->isVisible())
+  {
+    return;
+  }
+  d.ResultShadersReady = true;
+  // Stand-ins too small to cover a pixel, at the focal point, drawn the way
+  // the result is.
+  double focal[3];
+  d.Renderer->GetActiveCamera()->GetFocalPoint(focal);
+  const double tiny = 1e-7 * this->sceneScale();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(focal);
+  points->InsertNextPoint(focal[0], focal[1], focal[2] + tiny);
+  points->InsertNextPoint(focal[0] + tiny, focal[1], focal[2]);
+  auto line = vtkSmartPointer<vtkCellArray>::New();
+  line->InsertNextCell(2);
+  line->InsertCellPoint(0);
+  line->InsertCellPoint(1);
+  auto radius = vtkSmartPointer<vtkDoubleArray>::New();
+  radius->SetName("Radius");
+  radius->InsertNextValue(1.0);
+  radius->InsertNextValue(2.0);
+  radius->InsertNextValue(2.0);
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  lines->SetPoints(points);
+  lines->SetLines(line);
+  lines->GetPointData()->AddArray(radius);
+  auto triangle = vtkSmartPointer<vtkCellArray>::New();
+  triangle->InsertNextCell({ 0, 1, 2 });
+  auto pressure = vtkSmartPointer<vtkDoubleArray>::New();
+  pressure->SetName("Pressure");
+  pressure->InsertNextValue(1.0);
+  auto isobar = vtkSmartPointer<vtkPolyData>::New();
+  isobar->SetPoints(points);
+  isobar->SetPolys(triangle);
+  isobar->GetCellData()->AddArray(pressure);
+
+  vtkSmartPointer<vtkActor> tubes = ColoredTubeActor(lines, 0.1 * tiny, false);
+  vtkSmartPointer<vtkActor> isobars = IsobarActor(isobar);
+  d.Renderer->AddActor(tubes);
+  d.Renderer->AddActor(isobars);
+  const double opacity = d.SurfaceActor->GetProperty()->GetOpacity();
+  d.SurfaceActor->GetProperty()->SetOpacity(0.3);
+  d.Window->Render();
+  // The same pass draws the scene as it was: the stand-in frame is never shown.
+  d.SurfaceActor->GetProperty()->SetOpacity(opacity);
+  d.Renderer->RemoveActor(tubes);
+  d.Renderer->RemoveActor(isobars);
+  d.Window->Render();
 }
 
 void qFlowCenterlineSceneWidget::saveScreenshot(const QString& path)
 {
   const std::string file = path.toStdString();
   Internals& d = *this->Internal;
+  this->RenderTimer->stop();
   d.Window->Render();
   auto grabber = vtkSmartPointer<vtkWindowToImageFilter>::New();
   grabber->SetInput(d.Window);

@@ -15,6 +15,7 @@
 
 #include <vector>
 
+class QTimer;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
 class vtkCellPicker;
@@ -58,7 +59,12 @@ public:
   // Index of the endpoint drawn within `pixels` of a display position, or -1.
   int endpointNear(double displayX, double displayY, double pixels = 8) const;
 
+  // Schedules one render for the next pass of the event loop: the many
+  // changes of one step (showing a result sets tubes, isobars, opacity...)
+  // cost a single render, and never inside a progress or result slot.
   void render();
+  // Renders at once (before grabbing the window, for example).
+  void renderNow();
   // Writes what the view shows to a PNG (vtkWindowToImageFilter). Throws
   // fc::InputError naming the file when it cannot be written.
   void saveScreenshot(const QString& path);
@@ -76,12 +82,14 @@ signals:
 private:
   // Mouse events from the interactor style; true when an endpoint took it.
   bool handleMouseEvent(unsigned long eventId, int x, int y);
+  void prepareResultShaders();
   void updateEndpointActors();
   void updateCenterlineActor();
   void updateHighlightActor();
   double sceneScale() const;
 
   QVTKOpenGLNativeWidget* View = nullptr;
+  QTimer* RenderTimer = nullptr;
   struct Internals;
   Internals* Internal = nullptr;
   std::vector<Eigen::Vector3d> Endpoints;

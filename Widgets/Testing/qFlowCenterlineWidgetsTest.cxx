@@ -16,6 +16,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QImage>
 #include <QLabel>
@@ -35,6 +36,7 @@
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -59,6 +61,50 @@ bool WaitForRun(qFlowCenterlinePanelWidget* panel, QSignalSpy& spy, int timeoutM
   }
   return spy.takeFirst().at(0).toBool();
 }
+
+// CPU time of the calling thread (ms): tells a GUI thread that worked through a
+// gap from one the system did not schedule.
+double ThreadCpuMs()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * t.tv_sec + 1e-6 * t.tv_nsec;
+}
+
+// Times every event the GUI thread delivers while Clock is set: a long gap
+// between timer ticks is then explained by the events that filled it.
+class EventTimingApplication : public QApplication {
+public:
+  using QApplication::QApplication;
+  struct SlowEvent {
+    qint64 StartMs;
+    qint64 DurationMs;
+    int Depth;
+    int Type;
+    QString Receiver;
+  };
+  bool notify(QObject* receiver, QEvent* event) override
+  {
+    if (!this->Clock)
+    {
+      return QApplication::notify(receiver, event);
+    }
+    const qint64 start = this->Clock->elapsed();
+    ++this->Depth;
+    const bool result = QApplication::notify(receiver, event);
+    --this->Depth;
+    const qint64 duration = this->Clock->elapsed() - start;
+    if (duration >= 10)
+    {
+      this->Slow.push_back({ start, duration, this->Depth, static_cast<int>(event->type()),
+        QString::fromLatin1(receiver->metaObject()->className()) + QLatin1Char(' ') + receiver->objectName() });
+    }
+    return result;
+  }
+  const QElapsedTimer* Clock = nullptr; // recording when set
+  std::vector<SlowEvent> Slow;
+  int Depth = 0;
+};
 
 } // namespace
 
@@ -307,60 +353,80 @@ void qFlowCenterlineWidgetsTest::applyProducesTwoPathsAndKeepsTheEventLoopAlive(
   QCOMPARE(this->Panel->endpoints().size(), size_t(3));
   QSignalSpy finished(this->Panel, &qFlowCenterlinePanelWidget::runFinished);
 
-  // The GUI thread must keep serving events while the worker computes.
+  // The GUI thread must keep serving events from the click on Apply until
+  // the result is shown (its deferred render included): a 10 ms timer's ticks
+  // may never be 100 ms apart.
+  auto* application = static_cast<EventTimingApplication*>(QCoreApplication::instance());
+  struct Tick {
+    qint64 Ms;
+    double CpuMs;
+  };
+  std::vector<Tick> ticks;
   QElapsedTimer clock;
-  qint64 last = 0, maxGap = 0;
-  int ticks = 0;
   QTimer timer;
   timer.setInterval(10);
-  qint64 maxGapAt = 0;
-  int longGaps = 0;
-  std::vector<qint64> gaps;
-  qFlowCenterlinePipelineRunner* runner = this->Panel->runner();
-  connect(&timer, &QTimer::timeout, this, [&]() {
-    // Only while the worker runs: showing the result afterwards is GUI work.
-    if (!runner->isRunning())
-    {
-      return;
-    }
-    const qint64 now = clock.elapsed();
-    if (now - last > 50)
-    {
-      ++longGaps;
-    }
-    gaps.push_back(now - last);
-    if (now - last > maxGap)
-    {
-      maxGap = now - last;
-      maxGapAt = now;
-    }
-    last = now;
-    ++ticks;
-  });
+  connect(&timer, &QTimer::timeout, this, [&]() { ticks.push_back({ clock.elapsed(), ThreadCpuMs() }); });
   int progressSignals = 0;
   connect(this->Panel->runner(), &qFlowCenterlinePipelineRunner::progressChanged, this,
     [&progressSignals](const QString&, double, const QString&) { ++progressSignals; });
 
-  QTest::mouseClick(this->Panel->applyButton(), Qt::LeftButton);
-  QVERIFY(this->Panel->isRunning());
+  application->Slow.clear();
   clock.start();
+  application->Clock = &clock;
+  ticks.push_back({ 0, ThreadCpuMs() });
   timer.start();
+  // A click as a hand makes it: press and release 30 ms apart, not in one
+  // pass of the event loop (each repaints the button at once).
+  QTest::mousePress(this->Panel->applyButton(), Qt::LeftButton);
+  QTest::mouseRelease(this->Panel->applyButton(), Qt::LeftButton, {}, QPoint(), 30);
+  QVERIFY(this->Panel->isRunning());
   const bool ok = WaitForRun(this->Panel, finished, 600000);
-  timer.stop();
   const qint64 runMs = clock.elapsed();
-  qInfo("run %lld ms, %d timer ticks, largest gap between ticks %lld ms (ending at %lld ms), %d gaps > 50 ms, "
-        "%d progress signals", runMs, ticks, maxGap, maxGapAt, longGaps, progressSignals);
+  {
+    // The result's render, queued after runFinished. A real event loop, as
+    // the application's: QTest::qWait sleeps 10 ms between its passes.
+    QEventLoop settle;
+    QTimer::singleShot(300, &settle, &QEventLoop::quit);
+    settle.exec();
+  }
+  ticks.push_back({ clock.elapsed(), ThreadCpuMs() });
+  timer.stop();
+  application->Clock = nullptr;
+
+  qint64 maxGap = 0, maxGapAt = 0;
+  int longGaps = 0;
+  for (size_t i = 1; i < ticks.size(); ++i)
+  {
+    const qint64 gap = ticks[i].Ms - ticks[i - 1].Ms;
+    if (gap > maxGap)
+    {
+      maxGap = gap;
+      maxGapAt = ticks[i].Ms;
+    }
+    if (gap <= 50)
+    {
+      continue;
+    }
+    // Events that overlap the gap; GUI-thread CPU much below the gap means
+    // the thread waited (not scheduled, or on the X server / OpenGL).
+    ++longGaps;
+    qInfo("gap of %lld ms ending at %lld ms, GUI thread CPU %.1f ms in it", gap, ticks[i].Ms,
+      ticks[i].CpuMs - ticks[i - 1].CpuMs);
+    for (const EventTimingApplication::SlowEvent& e : application->Slow)
+    {
+      if (e.StartMs < ticks[i].Ms && e.StartMs + e.DurationMs > ticks[i - 1].Ms)
+      {
+        qInfo("  %*sevent type %d to %s: %lld ms from %lld ms", 2 * e.Depth, "", e.Type, qPrintable(e.Receiver),
+          e.DurationMs, e.StartMs);
+      }
+    }
+  }
+  qInfo("run %lld ms (result shown), %d timer ticks, largest gap between ticks %lld ms (ending at %lld ms), "
+        "%d gaps > 50 ms, %d progress signals",
+    runMs, static_cast<int>(ticks.size()), maxGap, maxGapAt, longGaps, progressSignals);
   QVERIFY2(ok, qPrintable(this->Panel->errorText()));
-  // The timer must keep firing through the whole solve. On the shared build
-  // machine (load ~12 on 2 cores) the GUI thread alone is sometimes not
-  // scheduled for ~100 ms, so: 95 % of the gaps under 100 ms, none over 1 s
-  // (a GUI thread blocked by the solve would show a gap of seconds).
-  QVERIFY(gaps.size() > 20);
-  std::sort(gaps.begin(), gaps.end());
-  const qint64 gap95 = gaps[gaps.size() * 95 / 100];
-  qInfo("timer gaps: median %lld ms, 95th percentile %lld ms, max %lld ms", gaps[gaps.size() / 2], gap95, maxGap);
-  QVERIFY(gap95 < 100);
-  QVERIFY(maxGap < 1000);
+  QVERIFY(ticks.size() > 20);
+  QVERIFY2(maxGap < 100, qPrintable(QStringLiteral("the event loop stalled for %1 ms").arg(maxGap)));
   QVERIFY(progressSignals > 5);
 
   QVERIFY(this->Panel->hasResult());
@@ -445,7 +511,7 @@ void qFlowCenterlineWidgetsTest::screenshotCommandShowsTheCenterline()
 int main(int argc, char* argv[])
 {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication application(argc, argv);
+  EventTimingApplication application(argc, argv);
   qFlowCenterlineWidgetsTest test;
   return QTest::qExec(&test, argc, argv);
 }
