@@ -118,7 +118,7 @@ Flow (lengths mm, speed mm/s, viscosity Pa*s, density kg/m^3, pressure Pa):
   --navier-stokes          include the convective term at the given inlet speed
   --reynolds RE            Navier-Stokes with U = RE * mu / (rho * inlet diameter)
   --solver S               coupled (default: Schur-complement CG, exact velocity solves) or simple
-  --tolerance T            relative residual of the pressure solve (default 1e-9)
+  --tolerance T            relative residual of the pressure solve (default 1e-6)
   --max-iterations N       outer (Picard/SIMPLE) iteration limit (default 200)
   --max-linear-iterations N  Krylov iterations per pressure solve (default 2000)
 

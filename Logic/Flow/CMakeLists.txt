@@ -1,4 +1,4 @@
-find_package(Threads REQUIRED) # the momentum components and the two factors run on two threads
+find_package(Threads REQUIRED) # factors and the stabilisation term run on a second thread
 add_library(FlowCenterlineFlow STATIC
   DualMeshOperators.cxx
   FlowBoundaryConditions.cxx

@@ -59,22 +59,50 @@ DualMeshOperators::DualMeshOperators(const TetMesh& mesh)
     this->Inradii[t] = 3 * volume / surface;
   }
 
-  // Point adjacency pattern, built once and shared by every matrix.
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<size_t>(tetCount) * 16);
+  // Point adjacency pattern, built once and shared by every matrix: from
+  // each point's tetrahedra, without the 16 triplets per tetrahedron that
+  // setFromTriplets needs (75 MB of transients on the aorta's 164k tets).
+  std::vector<int> incidenceStart(this->PointCount + 1, 0);
   for (const auto& tet : mesh.Tetrahedra)
   {
-    for (int i = 0; i < 4; ++i)
+    for (int k : tet)
     {
-      for (int j = 0; j < 4; ++j)
+      ++incidenceStart[k + 1];
+    }
+  }
+  for (int p = 0; p < this->PointCount; ++p)
+  {
+    incidenceStart[p + 1] += incidenceStart[p];
+  }
+  std::vector<int> incidence(incidenceStart.back());
+  {
+    std::vector<int> fill(incidenceStart.begin(), incidenceStart.end() - 1);
+    for (int t = 0; t < tetCount; ++t)
+    {
+      for (int k : mesh.Tetrahedra[t])
       {
-        entries.emplace_back(tet[i], tet[j], 0.0);
+        incidence[fill[k]++] = t;
       }
     }
   }
-  this->Pattern.resize(this->PointCount, this->PointCount);
-  this->Pattern.setFromTriplets(entries.begin(), entries.end());
-  this->Pattern.makeCompressed();
+  std::vector<int> outer(this->PointCount + 1, 0), inner, neighbours;
+  inner.reserve(static_cast<size_t>(this->PointCount) * 16);
+  for (int p = 0; p < this->PointCount; ++p)
+  {
+    neighbours.clear();
+    for (int i = incidenceStart[p]; i < incidenceStart[p + 1]; ++i)
+    {
+      const auto& tet = mesh.Tetrahedra[incidence[i]];
+      neighbours.insert(neighbours.end(), tet.begin(), tet.end());
+    }
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+    inner.insert(inner.end(), neighbours.begin(), neighbours.end());
+    outer[p + 1] = static_cast<int>(inner.size());
+  }
+  const std::vector<double> zeros(inner.size(), 0.0);
+  this->Pattern = Eigen::Map<const SparseMatrix>(this->PointCount, this->PointCount,
+    static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(), zeros.data());
 }
 
 DualMeshOperators::SparseMatrix DualMeshOperators::Laplacian(const std::vector<double>* coefficients) const

@@ -14,9 +14,9 @@
 #include <cmath>
 #include <exception>
 #include <cstdio>
+#include <unordered_map>
 #include <memory>
 #include <string>
-#include <thread>
 
 namespace fc {
 
@@ -34,41 +34,152 @@ std::string Format(const char* format, double value)
   return buffer;
 }
 
-// Runs work(0), work(1) here and work(2) on a second thread: the three
-// velocity components are independent solves with one shared factor, so the
-// result is the same, bit for bit, as solving them one after the other.
-template <class Work>
-void ForEachComponent(const Work& work)
+using StokesFactor = Eigen::SimplicialLDLT<SparseMatrix>;
+
+// x = A^-1 b for the three columns of b at once, A = P^T L D L^T P the
+// factor: one pass over L per triangular solve updates all three components
+// (rows interleaved), instead of Eigen's three passes. The solves are bound
+// by reading L from memory, so this costs little more than one column.
+Field3 SolveColumns(const StokesFactor& factor, const Field3& b)
 {
-  std::exception_ptr failure;
-  std::thread third([&] {
-    try
+  using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  const SparseMatrix& L = factor.matrixL().nestedExpression(); // strictly lower, unit diagonal implied
+  const Eigen::VectorXd& D = factor.vectorD();
+  const int n = static_cast<int>(b.rows());
+  const auto* start = L.outerIndexPtr();
+  const auto* row = L.innerIndexPtr();
+  const double* value = L.valuePtr();
+  Rows3 y = factor.permutationP() * b;
+  double* x = y.data();
+  for (int j = 0; j < n; ++j)
+  {
+    const double x0 = x[3 * j], x1 = x[3 * j + 1], x2 = x[3 * j + 2];
+    for (auto p = start[j]; p < start[j + 1]; ++p)
     {
-      work(2);
+      double* xi = x + 3 * row[p];
+      const double l = value[p];
+      xi[0] -= l * x0;
+      xi[1] -= l * x1;
+      xi[2] -= l * x2;
     }
-    catch (...)
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    const double inverse = 1.0 / D[j];
+    x[3 * j] *= inverse;
+    x[3 * j + 1] *= inverse;
+    x[3 * j + 2] *= inverse;
+  }
+  for (int j = n - 1; j >= 0; --j)
+  {
+    double x0 = x[3 * j], x1 = x[3 * j + 1], x2 = x[3 * j + 2];
+    for (auto p = start[j]; p < start[j + 1]; ++p)
     {
-      failure = std::current_exception();
+      const double* xi = x + 3 * row[p];
+      const double l = value[p];
+      x0 -= l * xi[0];
+      x1 -= l * xi[1];
+      x2 -= l * xi[2];
     }
-  });
-  try
-  {
-    work(0);
-    work(1);
+    x[3 * j] = x0;
+    x[3 * j + 1] = x1;
+    x[3 * j + 2] = x2;
   }
-  catch (...)
-  {
-    third.join();
-    throw;
-  }
-  third.join();
-  if (failure)
-  {
-    std::rethrow_exception(failure);
-  }
+  return factor.permutationPinv() * y;
 }
 
-using StokesFactor = Eigen::SimplicialLDLT<SparseMatrix>;
+// Aggregates of the non-outlet points: the cells of a uniform grid. The
+// preconditioner's Darcy part is solved on them (piecewise constant, the
+// Galerkin product P^T A P), a fixed SPD operator, so CG stays valid. On the
+// aorta with cells of half the hydraulic radius: 47 iterations instead of 45
+// with the exact Darcy factor, the flow stage 1.76 instead of 3.41 cpu s and
+// 116 instead of 188 MB; pipes L = 10 / 40 mm still take 26 / 27 iterations
+// (25 / 26 exact). Navier-Stokes at Re = 100: 260 instead of 172 BiCGSTAB
+// iterations at the same cost, the LU dominating (measured).
+constexpr double AggregateSizePerHydraulicRadius = 0.5;
+
+class PressureAggregates {
+public:
+  PressureAggregates() = default;
+  PressureAggregates(const TetMesh& mesh, const std::vector<char>& excluded, double size)
+  {
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(HUGE_VAL), high = Eigen::Vector3d::Constant(-HUGE_VAL);
+    for (const auto& p : mesh.Points)
+    {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+    size = std::max(size, 1e-6 * (high - low).maxCoeff());
+    const Eigen::Array3d cells = ((high - low).array() / size).floor() + 1;
+    std::unordered_map<long long, int> cellAggregate;
+    this->Aggregate.assign(mesh.NumberOfPoints(), -1);
+    for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+    {
+      if (excluded[i])
+      {
+        continue;
+      }
+      const Eigen::Array3d c = ((mesh.Points[i] - low).array() / size).floor();
+      const long long key =
+        (static_cast<long long>(c[0]) * static_cast<long long>(cells[1]) + static_cast<long long>(c[1])) *
+          static_cast<long long>(cells[2]) + static_cast<long long>(c[2]);
+      const auto inserted = cellAggregate.emplace(key, this->Count);
+      this->Count += inserted.second ? 1 : 0;
+      this->Aggregate[i] = inserted.first->second;
+    }
+  }
+
+  // P^T A P.
+  SparseMatrix Restrict(const SparseMatrix& a) const
+  {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<size_t>(a.nonZeros()));
+    for (int k = 0; k < a.outerSize(); ++k)
+    {
+      for (SparseMatrix::InnerIterator it(a, k); it; ++it)
+      {
+        const int i = this->Aggregate[it.row()], j = this->Aggregate[it.col()];
+        if (i >= 0 && j >= 0)
+        {
+          entries.emplace_back(i, j, it.value());
+        }
+      }
+    }
+    SparseMatrix coarse(this->Count, this->Count);
+    coarse.setFromTriplets(entries.begin(), entries.end());
+    return coarse;
+  }
+  // P^T r.
+  Eigen::VectorXd Restrict(const Eigen::VectorXd& r) const
+  {
+    Eigen::VectorXd coarse = Eigen::VectorXd::Zero(this->Count);
+    for (size_t i = 0; i < this->Aggregate.size(); ++i)
+    {
+      if (this->Aggregate[i] >= 0)
+      {
+        coarse[this->Aggregate[i]] += r[i];
+      }
+    }
+    return coarse;
+  }
+  // P z.
+  Eigen::VectorXd Prolong(const Eigen::VectorXd& coarse) const
+  {
+    Eigen::VectorXd fine = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(this->Aggregate.size()));
+    for (size_t i = 0; i < this->Aggregate.size(); ++i)
+    {
+      if (this->Aggregate[i] >= 0)
+      {
+        fine[i] = coarse[this->Aggregate[i]];
+      }
+    }
+    return fine;
+  }
+
+private:
+  std::vector<int> Aggregate; // per point, -1 for excluded points
+  int Count = 0;
+};
 
 // Solver of the momentum operator. Stokes: the factor of the symmetric
 // viscous operator, computed once. Navier-Stokes (Oseen, non-symmetric): a
@@ -98,9 +209,7 @@ public:
     {
       return this->LU->solve(rhs); // SparseLU solves several columns at once
     }
-    Field3 solution(rhs.rows(), 3);
-    ForEachComponent([&](int c) { solution.col(c) = this->Stokes.solve(rhs.col(c)); });
-    return solution;
+    return SolveColumns(this->Stokes, rhs);
   }
 
 private:
@@ -163,6 +272,7 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
   // d = V_i / a_ii (a the momentum diagonal), averaged over each tetrahedron.
   const bool simple = parameters.LinearScheme == FlowParameters::Solver::Simple;
   SparseMatrix darcy;
+  double aggregateSize = 0;
   if (simple)
   {
     std::vector<double> d(ops.NumberOfTetrahedra());
@@ -183,8 +293,17 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
     const double wallArea = mesh.BoundaryArea(WallId);
     const double hydraulicRadius = wallArea > 0 ? 2 * mesh.Volume() / wallArea : roles.InletDiameter / 2;
     darcy = laplacian * (hydraulicRadius * hydraulicRadius / (8 * mu));
+    aggregateSize = hydraulicRadius;
   }
   ImposeIdentityRows(darcy, roles.Outlet);
+  // Coupled scheme: only the Darcy operator's smooth part is needed (the
+  // axial pressure drop along the vessel), so it is solved on aggregates.
+  PressureAggregates aggregates;
+  if (!simple)
+  {
+    aggregates = PressureAggregates(mesh, roles.Outlet, AggregateSizePerHydraulicRadius * aggregateSize);
+    darcy = aggregates.Restrict(darcy);
+  }
 
   // The Stokes momentum operator, with the prescribed velocities lifted into
   // the right-hand side and their rows fixed. Its factor and the Darcy
@@ -202,6 +321,9 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
   stokesMatrix.prune(0.0);
   darcy.prune(0.0);
   progress.Report(StageName, 0.0, "factoring");
+  // (An incomplete Cholesky factor of the fine Darcy operator was tried
+  // instead of the aggregates: 77 iterations on the aorta, and iterations
+  // growing with the pipe length, 37 at L = 10 mm and 80 at 40 mm; dropped.)
   StokesFactor darcySolver;
   StokesFactor stokes;
   {
@@ -209,6 +331,9 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
     stokes.compute(stokesMatrix);
     darcyFactor.get();
   }
+  // The factors hold all that the iterations need from these.
+  stokesMatrix = SparseMatrix();
+  darcy = SparseMatrix();
   if (stokes.info() != Eigen::Success)
   {
     throw ComputeError("flow solver: the momentum matrix could not be factored (is the mesh connected?)");
@@ -228,7 +353,8 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
         fixedFree[i] = 0;
       }
     }
-    Eigen::VectorXd z = darcySolver.solve(fixedFree);
+    Eigen::VectorXd z = simple ? Eigen::VectorXd(darcySolver.solve(fixedFree))
+                               : aggregates.Prolong(darcySolver.solve(aggregates.Restrict(fixedFree)));
     z.array() += mu * r.array() / controlVolumes.array();
     return z;
   };
@@ -268,7 +394,14 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
       return momentum.Solve(rhs);
     };
     auto applySchur = [&](const Eigen::VectorXd& p) {
-      return Eigen::VectorXd(ops.Divergence(solveVelocity(p, nullptr)) + ops.ApplyStabilization(tau, p));
+      // The stabilisation term does not depend on the velocity solve: compute
+      // it on the second core meanwhile (aorta: flow 1.49 instead of 1.90 s
+      // wall, measured).
+      Eigen::VectorXd stabilization;
+      auto stabilizing = std::async(std::launch::async, [&] { stabilization = ops.ApplyStabilization(tau, p); });
+      Eigen::VectorXd result = ops.Divergence(solveVelocity(p, nullptr));
+      stabilizing.get();
+      return Eigen::VectorXd(result + stabilization);
     };
     const Eigen::VectorXd rhs = -ops.Divergence(roles.Velocity) - ops.Divergence(momentum.Solve(lifting));
 

@@ -2,6 +2,7 @@
 add_library(FlowCenterlineMesh STATIC
   LocalRadius.cxx
   LumenMesher.cxx
+  SelfIntersections.cxx
 )
 target_include_directories(FlowCenterlineMesh PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

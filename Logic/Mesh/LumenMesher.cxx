@@ -2,6 +2,7 @@
 
 #include "Errors.h"
 #include "LocalRadius.h"
+#include "SelfIntersections.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -9,6 +10,10 @@
 #include <cstdio>
 #include <sstream>
 #include <unordered_map>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -135,6 +140,17 @@ int OrientFacesOutward(TetMesh& mesh)
   return static_cast<int>(std::count(found.begin(), found.end(), 0));
 }
 
+// Returns the heap that TetGen freed to the system. glibc keeps freed small
+// blocks in its heap, and the solver's large factors are mapped separately,
+// so without this the ~40 MB TetGen used on the aorta stays resident and
+// adds to the flow stage's peak.
+void ReleaseFreedMemory()
+{
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
+
 } // namespace
 
 TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters, const Progress& progress)
@@ -214,87 +230,102 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
   }
   const bool keepSurface = longEdges <= edges / 100;
 
-  tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(numberOfPoints);
-  in.pointlist = new REAL[3 * numberOfPoints];
-  in.numberofpointmtrs = 1;
-  in.pointmtrlist = new REAL[numberOfPoints];
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    surface->GetPoint(v, in.pointlist + 3 * v);
-    // With a kept surface the wall triangles already fix the size there; the
-    // metric lets cells grow toward the axis. Otherwise the metric must also
-    // drive the refinement of the boundary itself.
-    in.pointmtrlist[v] = MetricPerEdgeLength * (keepSurface ? parameters.WallRefinement * wallSize[v] : wallSize[v]);
-  }
-  in.numberoffacets = static_cast<int>(numberOfCells);
-  in.facetlist = new tetgenio::facet[numberOfCells];
-  in.facetmarkerlist = new int[numberOfCells];
-  for (vtkIdType c = 0; c < numberOfCells; ++c)
-  {
-    surface->GetCellPoints(c, npts, pts);
-    tetgenio::facet& facet = in.facetlist[c];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      facet.polygonlist[0].vertexlist[i] = static_cast<int>(pts[i]);
-    }
-    // TetGen reads marker 0 as "none": shift the ids by one.
-    in.facetmarkerlist[c] = boundaryIds[c] + 1;
-  }
-
-  if (parameters.CheckSelfIntersections)
-  {
-    // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
-    // intersecting PLC, so look for intersections first with -d.
-    tetgenio intersections;
-    RunTetGen("pdzQ", in, intersections);
-    if (intersections.numberoftrifaces > 0)
-    {
-      const int* face = intersections.trifacelist;
-      const double* p = (face[0] < intersections.numberofpoints ? intersections.pointlist : in.pointlist) + 3 * face[0];
-      throw ComputeError("Tetrahedral meshing failed: " + TetGenErrorMeaning(3) + " (" +
-        std::to_string(intersections.numberoftrifaces) + " intersecting triangles, one near " + FormatPoint(p) +
-        "). Repair the surface or move the cut planes away from the defect.");
-    }
-    progress.Check();
-  }
-
-  std::ostringstream switches;
-  switches << "pzQm" << (keepSurface ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
-  if (parameters.MinDihedralAngle > 0)
-  {
-    switches << "/" << parameters.MinDihedralAngle;
-  }
-  progress.Report("Meshing lumen", 0.1, "TetGen -" + switches.str());
-  RunTetGen(switches.str(), in, out);
-  progress.Check();
-
+  // TetGen's input, output and pools live in this scope only; their memory
+  // goes back to the system before the solver allocates its factors.
   TetMesh mesh;
-  CopyTetrahedra(out, mesh);
-  if (mesh.Tetrahedra.empty())
   {
-    throw ComputeError("Tetrahedral meshing produced no tetrahedra: the capped surface encloses no volume");
-  }
-  mesh.Faces.resize(out.numberoftrifaces);
-  mesh.FaceBoundaryIds.resize(out.numberoftrifaces);
-  for (int f = 0; f < out.numberoftrifaces; ++f)
-  {
-    mesh.Faces[f] = {out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2]};
-    const int marker = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
-    if (marker <= 0)
+    tetgenio in, out;
+    in.firstnumber = 0;
+    in.numberofpoints = static_cast<int>(numberOfPoints);
+    in.pointlist = new REAL[3 * numberOfPoints];
+    in.numberofpointmtrs = 1;
+    in.pointmtrlist = new REAL[numberOfPoints];
+    for (vtkIdType v = 0; v < numberOfPoints; ++v)
     {
-      const Eigen::Vector3d& p = mesh.Points[mesh.Faces[f][0]];
-      throw ComputeError("Tetrahedral meshing left a boundary face without a boundary tag near " + FormatPoint(p.data()));
+      surface->GetPoint(v, in.pointlist + 3 * v);
+      // With a kept surface the wall triangles already fix the size there; the
+      // metric lets cells grow toward the axis. Otherwise the metric must also
+      // drive the refinement of the boundary itself.
+      in.pointmtrlist[v] = MetricPerEdgeLength * (keepSurface ? parameters.WallRefinement * wallSize[v] : wallSize[v]);
     }
-    mesh.FaceBoundaryIds[f] = marker - 1;
+    in.numberoffacets = static_cast<int>(numberOfCells);
+    in.facetlist = new tetgenio::facet[numberOfCells];
+    in.facetmarkerlist = new int[numberOfCells];
+    for (vtkIdType c = 0; c < numberOfCells; ++c)
+    {
+      surface->GetCellPoints(c, npts, pts);
+      tetgenio::facet& facet = in.facetlist[c];
+      tetgenio::init(&facet);
+      facet.numberofpolygons = 1;
+      facet.polygonlist = new tetgenio::polygon[1];
+      tetgenio::init(&facet.polygonlist[0]);
+      facet.polygonlist[0].numberofvertices = 3;
+      facet.polygonlist[0].vertexlist = new int[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        facet.polygonlist[0].vertexlist[i] = static_cast<int>(pts[i]);
+      }
+      // TetGen reads marker 0 as "none": shift the ids by one.
+      in.facetmarkerlist[c] = boundaryIds[c] + 1;
+    }
+
+    if (parameters.CheckSelfIntersections)
+    {
+      // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
+      // intersecting PLC, so look for intersections first (our grid search
+      // takes ~20 ms on the aorta; TetGen's own -d check took ~0.5 s).
+      std::vector<Eigen::Vector3d> points(numberOfPoints);
+      for (vtkIdType v = 0; v < numberOfPoints; ++v)
+      {
+        surface->GetPoint(v, points[v].data());
+      }
+      std::vector<std::array<int, 3>> triangles(numberOfCells);
+      for (vtkIdType c = 0; c < numberOfCells; ++c)
+      {
+        surface->GetCellPoints(c, npts, pts);
+        triangles[c] = {static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2])};
+      }
+      const std::vector<TriangleIntersection> intersections = FindSelfIntersections(points, triangles, 1000, progress);
+      if (!intersections.empty())
+      {
+        const std::string count = intersections.size() >= 1000 ? "1000 or more" : std::to_string(intersections.size());
+        throw ComputeError("Tetrahedral meshing failed: " + TetGenErrorMeaning(3) + " (" + count +
+          " pairs of intersecting triangles, one near " + FormatPoint(intersections.front().Point.data()) +
+          "). Repair the surface or move the cut planes away from the defect.");
+      }
+      progress.Check();
+    }
+
+    std::ostringstream switches;
+    switches << "pzQm" << (keepSurface ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
+    if (parameters.MinDihedralAngle > 0)
+    {
+      switches << "/" << parameters.MinDihedralAngle;
+    }
+    progress.Report("Meshing lumen", 0.1, "TetGen -" + switches.str());
+    RunTetGen(switches.str(), in, out);
+    progress.Check();
+
+    CopyTetrahedra(out, mesh);
+    if (mesh.Tetrahedra.empty())
+    {
+      throw ComputeError("Tetrahedral meshing produced no tetrahedra: the capped surface encloses no volume");
+    }
+    mesh.Faces.resize(out.numberoftrifaces);
+    mesh.FaceBoundaryIds.resize(out.numberoftrifaces);
+    for (int f = 0; f < out.numberoftrifaces; ++f)
+    {
+      mesh.Faces[f] = {out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2]};
+      const int marker = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
+      if (marker <= 0)
+      {
+        const Eigen::Vector3d& p = mesh.Points[mesh.Faces[f][0]];
+        throw ComputeError("Tetrahedral meshing left a boundary face without a boundary tag near " + FormatPoint(p.data()));
+      }
+      mesh.FaceBoundaryIds[f] = marker - 1;
+    }
   }
+  ReleaseFreedMemory();
   if (mesh.Faces.empty())
   {
     throw ComputeError("Tetrahedral meshing produced no boundary faces");

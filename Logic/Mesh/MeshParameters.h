@@ -20,9 +20,10 @@ struct MeshParameters {
   // Edge length toward the axis / edge length at the wall (>= 1): the mesh is
   // finer at the wall, where the velocity gradient is largest.
   double WallRefinement = 1.25;
-  // Look for self-intersections before meshing (TetGen -d). TetGen 1.5 as
-  // packaged crashes on a self-intersecting surface instead of reporting it;
-  // switch off only for surfaces known to be clean (phantoms), to save time.
+  // Look for self-intersections before meshing (FindSelfIntersections, ~30 ms
+  // on the aorta). TetGen 1.5 as packaged crashes on a self-intersecting
+  // surface instead of reporting it; switch off only for surfaces known to be
+  // clean (phantoms).
   bool CheckSelfIntersections = true;
 };
 

@@ -93,6 +93,7 @@ struct CaseFigures {
   int LinearIterations = 0;
   std::vector<StageFigure> Stages;
   std::vector<double> FlowSplit; // wall s: assembly, factorisation, iterations
+  double MeshPreparation = -1;   // wall s of the TetGen stage before TetGen runs
   double FlowSeconds(bool cpu = false) const
   {
     double s = 0;
@@ -153,6 +154,17 @@ void Print(const CaseFigures& figures)
       stage.PeakBytes / 1048576.0,
       stage.StartBytes / 1048576.0);
   }
+  if (figures.MeshPreparation >= 0 && !figures.Stages.empty())
+  {
+    for (const auto& stage : figures.Stages)
+    {
+      if (stage.Name == "TetGen")
+      {
+        std::printf("  TetGen = size field + self-intersection check %.3f s + TetGen %.3f s (wall)\n",
+          figures.MeshPreparation, stage.Seconds - figures.MeshPreparation);
+      }
+    }
+  }
   if (figures.FlowSplit.size() == 3)
   {
     std::printf("  flow = assembly %.3f s + factorisation %.3f s + iterations %.3f s (wall)\n", figures.FlowSplit[0],
@@ -173,7 +185,19 @@ void RunFromCapped(CaseFigures& figures, const fc::CappedSurface& capped, const 
   const Options& options)
 {
   fc::TetMesh mesh;
-  Measure(figures, "TetGen", [&] { mesh = fc::MeshLumen(capped, meshParameters); });
+  // MeshLumen reports the TetGen switches just before TetGen's run: split
+  // the stage there into preparation (size field, self-intersection check)
+  // and TetGen itself.
+  double preparation = -1;
+  const auto meshStart = std::chrono::steady_clock::now();
+  const fc::Progress meshProgress([&](const std::string&, double, const std::string& detail) {
+    if (preparation < 0 && detail.compare(0, 6, "TetGen") == 0)
+    {
+      preparation = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshStart).count();
+    }
+  });
+  Measure(figures, "TetGen", [&] { mesh = fc::MeshLumen(capped, meshParameters, meshProgress); });
+  figures.MeshPreparation = preparation;
   figures.Tetrahedra = mesh.NumberOfTetrahedra();
   figures.Points = mesh.NumberOfPoints();
   fc::FlowField flow;
@@ -194,7 +218,9 @@ void RunFromCapped(CaseFigures& figures, const fc::CappedSurface& capped, const 
     }
     if (options.Verbose && detail.compare(0, 9, "iteration") != 0)
     {
-      std::printf("    %.3f s  %s\n", std::chrono::duration<double>(Clock::now() - flowStart).count(), detail.c_str());
+      std::printf("    %.3f s  %s  (resident %.1f MB, peak %.1f MB)\n",
+        std::chrono::duration<double>(Clock::now() - flowStart).count(), detail.c_str(),
+        CurrentResidentBytes() / 1048576.0, PeakResidentBytes() / 1048576.0);
     }
   });
   Measure(figures, "flow", [&] { flow = fc::SolveFlow(mesh, options.Flow, progress); });

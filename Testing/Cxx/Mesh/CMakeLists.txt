@@ -3,3 +3,9 @@ flowcenterline_add_test(TestMeshStraightTube SOURCES TestMeshStraightTube.cxx
 target_include_directories(TestMeshStraightTube PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Phantoms)
 flowcenterline_add_test(TestDelaunayTetrahedralize SOURCES TestDelaunayTetrahedralize.cxx
   LIBRARIES FlowCenterlineMesh)
+flowcenterline_add_test(TestSelfIntersections SOURCES TestSelfIntersections.cxx
+  LIBRARIES FlowCenterlineMesh FlowCenterlinePhantoms)
+if(TARGET FlowCenterlineBoundaries AND TARGET FlowCenterlineSurface)
+  target_link_libraries(TestSelfIntersections PRIVATE FlowCenterlineBoundaries FlowCenterlineSurface)
+  target_compile_definitions(TestSelfIntersections PRIVATE FC_TEST_AORTA)
+endif()
