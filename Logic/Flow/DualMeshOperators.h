@@ -43,11 +43,17 @@ public:
 
   // Net volume flux out of each control volume, V_T/4 * div u_T summed
   // (the transpose of PressureForce).
-  Eigen::VectorXd Divergence(const Field3& u) const;
+  Eigen::VectorXd Divergence(const Field3& u) const { return this->Divergence(u, 0, this->NumberOfTetrahedra()); }
+  // The part of it from tetrahedra [firstTet, endTet) (two halves can run on two threads).
+  Eigen::VectorXd Divergence(const Field3& u, int firstTet, int endTet) const;
   // Transpose of Divergence: sum_T V_T mean(p)_T grad N_i. As a momentum source
   // it is the pressure force on each control volume, with the pressure on the
   // domain boundary taken as 0 where the velocity is free (the outlets).
-  Field3 DivergenceTranspose(const Eigen::VectorXd& p) const;
+  Field3 DivergenceTranspose(const Eigen::VectorXd& p) const
+  {
+    return this->DivergenceTranspose(p, 0, this->NumberOfTetrahedra());
+  }
+  Field3 DivergenceTranspose(const Eigen::VectorXd& p, int firstTet, int endTet) const;
   // Volume-weighted gradient integral of each control volume, sum_T V_T/4 grad p_T.
   Field3 GradientIntegral(const Eigen::VectorXd& p) const;
 
@@ -66,6 +72,8 @@ private:
   std::vector<Eigen::Matrix<double, 4, 3>> Gradients;
   Eigen::VectorXd LumpedMass;
   SparseMatrix Pattern; // point adjacency, zeros
+  std::vector<int> IncidenceStart; // per point, into Incidence
+  std::vector<int> Incidence;      // 4 t + k: point k of tetrahedron t
 };
 
 } // namespace fc

@@ -73,6 +73,7 @@ void WriteFlowField(const std::string& path, const TetMesh& mesh, const FlowFiel
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1); // zlib's fastest: aorta 0.18-0.24 -> 0.11-0.17 s, file +3 % (measured)
   if (writer->Write() != 1)
   {
     throw InputError(path + ": the flow field could not be written");

@@ -266,6 +266,25 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
     tau[t] = parameters.StabilizationFactor * h * h / mu;
   }
 
+  // The Stokes momentum operator, with the prescribed velocities lifted into
+  // the right-hand side and their rows fixed. Its factor is computed on the
+  // second thread while this one builds and factors the Darcy operator
+  // (aorta: assembly + factorisation 0.95 -> 0.87 s, measured).
+  SparseMatrix stokesMatrix = mu * laplacian;
+  const Field3 stokesLifting = [&] {
+    Field3 lifting = -(stokesMatrix * roles.Velocity);
+    ZeroRows(lifting, roles.Dirichlet);
+    return lifting;
+  }();
+  ImposeIdentityRows(stokesMatrix, roles.Dirichlet);
+  // The fixed rows and columns are identity rows with explicit zeros; drop
+  // the zeros, or the ordering treats the wall points as coupled and the
+  // factors fill in through them.
+  stokesMatrix.prune(0.0);
+  progress.Report(StageName, 0.0, "factoring");
+  StokesFactor stokes;
+  auto stokesFactor = std::async(std::launch::async, [&] { stokes.compute(stokesMatrix); });
+
   // Darcy part of the preconditioner: conductivity R^2 / (8 mu), R = 2 V / A_wall,
   // the pipe radius for which mean speed = conductivity * pressure gradient.
   // SIMPLE replaces it by its pressure-correction operator, a Laplacian of
@@ -304,33 +323,13 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
     aggregates = PressureAggregates(mesh, roles.Outlet, AggregateSizePerHydraulicRadius * aggregateSize);
     darcy = aggregates.Restrict(darcy);
   }
-
-  // The Stokes momentum operator, with the prescribed velocities lifted into
-  // the right-hand side and their rows fixed. Its factor and the Darcy
-  // factor are independent: compute them on two threads.
-  SparseMatrix stokesMatrix = mu * laplacian;
-  const Field3 stokesLifting = [&] {
-    Field3 lifting = -(stokesMatrix * roles.Velocity);
-    ZeroRows(lifting, roles.Dirichlet);
-    return lifting;
-  }();
-  ImposeIdentityRows(stokesMatrix, roles.Dirichlet);
-  // The fixed rows and columns are identity rows with explicit zeros; drop
-  // the zeros, or the ordering treats the wall points as coupled and the
-  // factors fill in through them.
-  stokesMatrix.prune(0.0);
   darcy.prune(0.0);
-  progress.Report(StageName, 0.0, "factoring");
   // (An incomplete Cholesky factor of the fine Darcy operator was tried
   // instead of the aggregates: 77 iterations on the aorta, and iterations
   // growing with the pipe length, 37 at L = 10 mm and 80 at 40 mm; dropped.)
   StokesFactor darcySolver;
-  StokesFactor stokes;
-  {
-    auto darcyFactor = std::async(std::launch::async, [&] { darcySolver.compute(darcy); });
-    stokes.compute(stokesMatrix);
-    darcyFactor.get();
-  }
+  darcySolver.compute(darcy);
+  stokesFactor.get();
   // The factors hold all that the iterations need from these.
   stokesMatrix = SparseMatrix();
   darcy = SparseMatrix();
@@ -396,11 +395,58 @@ FlowField SolveFlow(const TetMesh& mesh, const FlowParameters& parameters, const
     auto applySchur = [&](const Eigen::VectorXd& p) {
       // The stabilisation term does not depend on the velocity solve: compute
       // it on the second core meanwhile (aorta: flow 1.49 instead of 1.90 s
-      // wall, measured).
-      Eigen::VectorXd stabilization;
-      auto stabilizing = std::async(std::launch::async, [&] { stabilization = ops.ApplyStabilization(tau, p); });
-      Eigen::VectorXd result = ops.Divergence(solveVelocity(p, nullptr));
-      stabilizing.get();
+      // wall, measured). The second core also takes half of the tetrahedra
+      // of the pressure force and of the divergence, which balances the two
+      // (aorta, thread cpu over the 48 applications: the longer thread 0.82
+      // -> 0.72 s, measured). Fixed halves summed in a fixed order:
+      // bit-identical run to run.
+      const int tetCount = ops.NumberOfTetrahedra();
+      const int middle = tetCount / 2;
+      Field3 forceSecond;
+      Eigen::VectorXd stabilization, divergenceSecond;
+      std::promise<void> forceReady, velocityReady;
+      std::shared_future<void> forceDone = forceReady.get_future().share();
+      std::shared_future<void> velocityDone = velocityReady.get_future().share();
+      Field3 u;
+      auto second = std::async(std::launch::async, [&] {
+        try
+        {
+          forceSecond = ops.DivergenceTranspose(p, middle, tetCount);
+        }
+        catch (...)
+        {
+          forceReady.set_exception(std::current_exception());
+          throw;
+        }
+        forceReady.set_value();
+        stabilization = ops.ApplyStabilization(tau, p);
+        velocityDone.get(); // throws when the first thread failed
+        divergenceSecond = ops.Divergence(u, middle, tetCount);
+      });
+      try
+      {
+        Field3 force = ops.DivergenceTranspose(p, 0, middle);
+        forceDone.get();
+        force += forceSecond;
+        ZeroRows(force, roles.Dirichlet);
+        u = momentum.Solve(force);
+        velocityReady.set_value();
+      }
+      catch (...)
+      {
+        velocityReady.set_exception(std::current_exception());
+        try
+        {
+          second.get();
+        }
+        catch (...)
+        {
+        }
+        throw;
+      }
+      Eigen::VectorXd result = ops.Divergence(u, 0, middle);
+      second.get();
+      result += divergenceSecond;
       return Eigen::VectorXd(result + stabilization);
     };
     const Eigen::VectorXd rhs = -ops.Divergence(roles.Velocity) - ops.Divergence(momentum.Solve(lifting));

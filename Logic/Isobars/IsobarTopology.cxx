@@ -2,6 +2,7 @@
 #include "DisjointSets.h"
 
 #include "Boundary.h"
+#include "TetFaces.h"
 
 #include <algorithm>
 #include <array>
@@ -58,42 +59,49 @@ void Sweep(const IsobarSet& isobars, const std::vector<double>& tetLow, const st
   // Key of a tetrahedron / face: the pressure at which it enters the set.
   auto tetKey = [&](int t) { return high ? tetHigh[t] : tetLow[t]; };
   auto faceKey = [&](const InteriorFace& f) { return high ? f.High : f.Low; };
-  std::vector<int> tetOrder(n);
-  std::iota(tetOrder.begin(), tetOrder.end(), 0);
-  std::vector<int> faceOrder(faces.size());
-  std::iota(faceOrder.begin(), faceOrder.end(), 0);
-  if (high)
-  {
-    std::sort(tetOrder.begin(), tetOrder.end(), [&](int a, int b) { return tetKey(a) > tetKey(b); });
-    std::sort(faceOrder.begin(), faceOrder.end(), [&](int a, int b) { return faceKey(faces[a]) > faceKey(faces[b]); });
-  }
-  else
-  {
-    std::sort(tetOrder.begin(), tetOrder.end(), [&](int a, int b) { return tetKey(a) < tetKey(b); });
-    std::sort(faceOrder.begin(), faceOrder.end(), [&](int a, int b) { return faceKey(faces[a]) < faceKey(faces[b]); });
-  }
+  // Tetrahedra and faces bucketed by the level step at which they enter the
+  // set (counting sort; sorting them by key cost 4 % of the whole extraction).
+  // Bucket b = number of levels <= key: {p >= L_m} takes bucket m + 1 at step
+  // m, {p < L_m} bucket m.
+  const std::vector<double>& levelValues = isobars.Levels;
+  const int bucketCount = static_cast<int>(levelValues.size()) + 1;
+  auto bucketOf = [&](double key) {
+    return static_cast<int>(std::upper_bound(levelValues.begin(), levelValues.end(), key) - levelValues.begin());
+  };
+  auto bucketSort = [&](int count, auto keyOf, std::vector<int>& start, std::vector<int>& order) {
+    std::vector<int> bucket(count);
+    start.assign(bucketCount + 1, 0);
+    for (int i = 0; i < count; ++i)
+    {
+      bucket[i] = bucketOf(keyOf(i));
+      ++start[bucket[i] + 1];
+    }
+    for (int k = 0; k < bucketCount; ++k) start[k + 1] += start[k];
+    order.resize(count);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int i = 0; i < count; ++i) order[fill[bucket[i]]++] = i;
+  };
+  std::vector<int> tetStart, tetOrder, faceStart, faceOrder;
+  bucketSort(n, [&](int t) { return tetKey(t); }, tetStart, tetOrder);
+  bucketSort(static_cast<int>(faces.size()), [&](int f) { return faceKey(faces[f]); }, faceStart, faceOrder);
   // Pieces grouped by level.
   const int levels = static_cast<int>(isobars.Levels.size());
   std::vector<std::vector<int>> levelPieces(levels);
   for (size_t p = 0; p < isobars.Pieces.size(); ++p) levelPieces[isobars.Pieces[p].Level].push_back(static_cast<int>(p));
 
   FlaggedSets sets(n);
-  size_t nextTet = 0, nextFace = 0;
   for (int k = 0; k < levels; ++k)
   {
     const int m = high ? levels - 1 - k : k;
-    const double level = isobars.Levels[m];
-    // {p >= level} holds a tetrahedron (face) with a vertex at or above the
-    // level; {p < level} one with a vertex strictly below.
-    auto inSet = [&](double key) { return high ? key >= level : key < level; };
-    for (; nextTet < tetOrder.size() && inSet(tetKey(tetOrder[nextTet])); ++nextTet)
+    const int entering = high ? m + 1 : m;
+    for (int i = tetStart[entering]; i < tetStart[entering + 1]; ++i)
     {
-      const int t = tetOrder[nextTet];
+      const int t = tetOrder[i];
       if (capTets[t]) sets.Flag[sets.Find(t)] = 1; // a cap counts once its tetrahedron is in the set
     }
-    while (nextFace < faceOrder.size() && inSet(faceKey(faces[faceOrder[nextFace]])))
+    for (int i = faceStart[entering]; i < faceStart[entering + 1]; ++i)
     {
-      const InteriorFace& f = faces[faceOrder[nextFace++]];
+      const InteriorFace& f = faces[faceOrder[i]];
       sets.Join(f.T, f.U);
     }
     for (int p : levelPieces[m])
@@ -121,11 +129,6 @@ void MarkCrossSections(IsobarSet& isobars, const TetMesh& mesh, const std::vecto
   }
   std::vector<double> tetLow(n), tetHigh(n);
   std::vector<char> inletTets(n, 0), outletTets(n, 0);
-  std::vector<InteriorFace> interior;
-  interior.reserve(2 * static_cast<size_t>(n));
-  std::unordered_map<FaceKey, int, FaceKeyHash> open;
-  open.reserve(2 * static_cast<size_t>(n));
-  static const int corners[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
   bool haveInlet = false, haveOutlet = false;
   for (int t = 0; t < n; ++t)
   {
@@ -136,26 +139,22 @@ void MarkCrossSections(IsobarSet& isobars, const TetMesh& mesh, const std::vecto
       tetLow[t] = std::min(tetLow[t], pressure[tet[k]]);
       tetHigh[t] = std::max(tetHigh[t], pressure[tet[k]]);
     }
-    for (const auto& c : corners)
-    {
-      const int a = tet[c[0]], b = tet[c[1]], d = tet[c[2]];
-      const FaceKey key = SortedKey(a, b, d);
-      const auto found = open.find(key);
-      if (found == open.end())
-      {
-        open.emplace(key, t);
-        continue;
-      }
-      const double lo = std::min({ pressure[a], pressure[b], pressure[d] });
-      const double hi = std::max({ pressure[a], pressure[b], pressure[d] });
-      interior.push_back({ found->second, t, lo, hi });
-      open.erase(found);
-    }
   }
-  for (const auto& [key, t] : open)
+  const TetFaces tetFaces = FindTetFaces(mesh);
+  std::vector<InteriorFace> interior;
+  interior.reserve(tetFaces.Interior.size());
+  for (const TetFaces::Shared& face : tetFaces.Interior)
   {
-    const auto cap = capFaces.find(key);
+    const int a = face.Vertices[0], b = face.Vertices[1], d = face.Vertices[2];
+    const double lo = std::min({ pressure[a], pressure[b], pressure[d] });
+    const double hi = std::max({ pressure[a], pressure[b], pressure[d] });
+    interior.push_back({ face.T, face.U, lo, hi });
+  }
+  for (const TetFaces::Single& face : tetFaces.Boundary)
+  {
+    const auto cap = capFaces.find({ face.Vertices[0], face.Vertices[1], face.Vertices[2] });
     if (cap == capFaces.end()) continue;
+    const int t = face.T;
     if (cap->second == InletId) { inletTets[t] = 1; haveInlet = true; }
     else if (cap->second >= FirstOutletId) { outletTets[t] = 1; haveOutlet = true; }
   }

@@ -256,6 +256,9 @@ void WritePolyDataFile(vtkPolyData* polyData, const std::string& path)
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff(); // raw binary, not base64
   writer->SetCompressorTypeToZLib();
+  // zlib's fastest level: the aorta's `extract` writes in 0.11-0.17 s instead
+  // of 0.16-0.18 s at VTK's default level, files 2-7 % larger (measured).
+  writer->SetCompressionLevel(1);
   writer->SetHeaderTypeToUInt64();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
   {

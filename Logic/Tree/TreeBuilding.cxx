@@ -1,5 +1,6 @@
 #include "TreeBuilding.h"
 #include "DisjointSets.h"
+#include "TetFaces.h"
 
 #include "Errors.h"
 
@@ -65,32 +66,14 @@ public:
       this->First[t + 1] = this->First[t] + this->Slab(hi) - this->Low[t] + 1;
     }
     this->Sets = DisjointSets(this->First[n]);
-    struct FaceKey { int a, b, c; bool operator==(const FaceKey& o) const { return a == o.a && b == o.b && c == o.c; } };
-    struct FaceHash { size_t operator()(const FaceKey& k) const { return (static_cast<size_t>(k.a) * 73856093u) ^ (static_cast<size_t>(k.b) * 19349663u) ^ (static_cast<size_t>(k.c) * 83492791u); } };
-    std::unordered_map<FaceKey, int, FaceHash> open;
-    open.reserve(static_cast<size_t>(n) * 2);
-    static const int faces[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
-    for (int t = 0; t < n; ++t)
+    for (const TetFaces::Shared& face : FindTetFaces(mesh).Interior)
     {
-      for (const auto& f : faces)
+      const int t = face.T, u = face.U;
+      const double lo = std::min({ pressure[face.Vertices[0]], pressure[face.Vertices[1]], pressure[face.Vertices[2]] });
+      const double hi = std::max({ pressure[face.Vertices[0]], pressure[face.Vertices[1]], pressure[face.Vertices[2]] });
+      for (int s = this->Slab(lo); s <= this->Slab(hi); ++s)
       {
-        int v[3] = { mesh.Tetrahedra[t][f[0]], mesh.Tetrahedra[t][f[1]], mesh.Tetrahedra[t][f[2]] };
-        std::sort(v, v + 3);
-        const FaceKey key{ v[0], v[1], v[2] };
-        auto found = open.find(key);
-        if (found == open.end())
-        {
-          open.emplace(key, t);
-          continue;
-        }
-        const int u = found->second;
-        open.erase(found);
-        const double lo = std::min({ pressure[v[0]], pressure[v[1]], pressure[v[2]] });
-        const double hi = std::max({ pressure[v[0]], pressure[v[1]], pressure[v[2]] });
-        for (int s = this->Slab(lo); s <= this->Slab(hi); ++s)
-        {
-          this->Sets.Join(this->Node(t, s), this->Node(u, s));
-        }
+        this->Sets.Join(this->Node(t, s), this->Node(u, s));
       }
     }
   }

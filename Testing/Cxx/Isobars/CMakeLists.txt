@@ -1,3 +1,4 @@
 flowcenterline_add_test(TestMarchingTetrahedra SOURCES TestMarchingTetrahedra.cxx LIBRARIES FlowCenterlineIsobars)
 flowcenterline_add_test(TestTetrahedronQuality SOURCES TestTetrahedronQuality.cxx LIBRARIES FlowCenterlineIsobars)
 flowcenterline_add_test(TestIsobarTopology SOURCES TestIsobarTopology.cxx LIBRARIES FlowCenterlineIsobars)
+flowcenterline_add_test(TestTetFaces SOURCES TestTetFaces.cxx LIBRARIES FlowCenterlineIsobars)
