@@ -3,6 +3,25 @@ cmake_minimum_required(VERSION 3.16)
 # Debian's VTK 9.1 config needs C enabled and MPI found before VTK (VTK::mpi).
 project(SlicerFlowCenterline VERSION 0.1.0 LANGUAGES C CXX)
 
+# Inside 3D Slicer (-DSlicer_DIR=<Slicer build tree>) the same tree is an
+# extension with one loadable module, "Flow Centerline"; without it, the
+# standalone library, tool, viewer and tests build on Debian's packages alone.
+if(Slicer_DIR)
+  set(EXTENSION_NAME SlicerFlowCenterline)
+  set(EXTENSION_HOMEPAGE "https://github.com/SlicerFlowCenterline/SlicerFlowCenterline")
+  set(EXTENSION_CATEGORY "Vascular Modeling")
+  set(EXTENSION_CONTRIBUTORS "SlicerFlowCenterline developers")
+  set(EXTENSION_DESCRIPTION "Vessel centerlines from the isobaric surfaces of a steady flow simulation: \
+tetrahedral lumen mesh, finite-volume Stokes or Navier-Stokes flow, marching tetrahedra, branch tree and \
+Catmull-Rom splines; Markups curves, measurements and a path export for planning.")
+  set(EXTENSION_ICONURL "https://raw.githubusercontent.com/SlicerFlowCenterline/SlicerFlowCenterline/main/Resources/Icons/FlowCenterline.png")
+  set(EXTENSION_SCREENSHOTURLS "")
+  set(EXTENSION_DEPENDS "NA")
+  find_package(MPI COMPONENTS C) # before Slicer finds Debian's VTK (VTK::mpi)
+  find_package(Slicer REQUIRED)
+  include(${Slicer_USE_FILE})
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -24,6 +43,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   # Pictures (report) and the viewer; the library itself needs none of these.
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle IOImage
   RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D GUISupportQt)
+if(Slicer_DIR AND NOT Slicer_USE_PYTHONQT)
+  # Finding VTK again restores Debian's VTK_WRAP_PYTHON; Slicer without Python turned it off.
+  set(VTK_WRAP_PYTHON OFF)
+endif()
 find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta)
 include(${ITK_USE_FILE})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -44,13 +67,43 @@ set(FLOWCENTERLINE_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 find_package(Qt5 COMPONENTS Widgets Test QUIET)
 
 enable_testing()
+if(Slicer_DIR)
+  set(MODULE_NAME FlowCenterline)
+  string(TOUPPER ${MODULE_NAME} MODULE_NAME_UPPER)
+  add_subdirectory(MRML) # before Logic/, whose module logic includes it
+endif()
 add_subdirectory(Logic)
 if(Qt5_FOUND AND TARGET VTK::GUISupportQt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Widgets/CMakeLists.txt)
   add_subdirectory(Widgets)
 endif()
+
+# The Slicer module: MRML node, module logic (in Logic/), module and widget.
+if(Slicer_DIR)
+  if(NOT TARGET FlowCenterlineWidgets)
+    message(FATAL_ERROR "The Slicer module needs the Widgets/ panel: Qt5 and VTK::GUISupportQt were not found")
+  endif()
+  set_property(GLOBAL APPEND PROPERTY Slicer_TARGETS FlowCenterlineWidgets)
+  slicerMacroBuildLoadableModule(
+    NAME ${MODULE_NAME}
+    TITLE "Flow Centerline"
+    EXPORT_DIRECTIVE "Q_SLICER_QTMODULES_${MODULE_NAME_UPPER}_EXPORT"
+    INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/Logic ${CMAKE_CURRENT_BINARY_DIR}/Logic
+      ${CMAKE_CURRENT_SOURCE_DIR}/MRML ${CMAKE_CURRENT_BINARY_DIR}/MRML
+      ${qSlicerMarkupsModuleWidgets_INCLUDE_DIRS}
+    SRCS
+      qSlicerFlowCenterlineModule.cxx qSlicerFlowCenterlineModule.h
+      qSlicerFlowCenterlineModuleWidget.cxx qSlicerFlowCenterlineModuleWidget.h
+    MOC_SRCS qSlicerFlowCenterlineModule.h qSlicerFlowCenterlineModuleWidget.h
+    TARGET_LIBRARIES vtkSlicer${MODULE_NAME}ModuleLogic FlowCenterlineWidgets qSlicerMarkupsModuleWidgets
+    RESOURCES Resources/qSlicerFlowCenterlineModule.qrc
+    WITH_GENERIC_TESTS
+    )
+endif()
+
 add_subdirectory(CommandLine)
 add_subdirectory(Testing)
 
 if(Slicer_DIR)
-  add_subdirectory(MRML)
+  include(${Slicer_EXTENSION_GENERATE_CONFIG})
+  include(${Slicer_EXTENSION_CPACK})
 endif()

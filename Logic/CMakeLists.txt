@@ -26,4 +26,30 @@ foreach(stage ${FLOWCENTERLINE_STAGES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
+  # In an extension, the module's libraries export their link dependencies.
+  if(Slicer_DIR AND TARGET FlowCenterline${stage})
+    set_property(GLOBAL APPEND PROPERTY Slicer_TARGETS FlowCenterline${stage})
+  endif()
 endforeach()
+
+# The Slicer module logic (only with -DSlicer_DIR): MRML nodes in and out,
+# over Pipeline/. It sits here, as in Slicer's module template, but computes
+# nothing itself.
+if(Slicer_DIR)
+  project(vtkSlicer${MODULE_NAME}ModuleLogic)
+  SlicerMacroBuildModuleLogic(
+    NAME vtkSlicer${MODULE_NAME}ModuleLogic
+    EXPORT_DIRECTIVE "VTK_SLICER_${MODULE_NAME_UPPER}_MODULE_LOGIC_EXPORT"
+    INCLUDE_DIRECTORIES ${vtkSlicer${MODULE_NAME}ModuleMRML_INCLUDE_DIRS}
+    SRCS
+      vtkSlicerFlowCenterlineLogic.cxx
+      vtkSlicerFlowCenterlineLogic.h
+    TARGET_LIBRARIES
+      vtkSlicer${MODULE_NAME}ModuleMRML
+      vtkSlicerMarkupsModuleMRML
+      FlowCenterlinePipeline
+      FlowCenterlineOutput
+      FlowCenterlineBoundaries
+      FlowCenterlineSurface
+    )
+endif()

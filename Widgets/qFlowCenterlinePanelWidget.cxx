@@ -15,6 +15,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -226,7 +227,8 @@ void qFlowCenterlinePanelWidget::buildUi()
 
   // Export
   auto* exportBox = new QGroupBox(tr("Export"));
-  auto* exportLayout = new QHBoxLayout(exportBox);
+  // Three a row: the panel must fit Slicer's module panel (500 px).
+  auto* exportLayout = new QGridLayout(exportBox);
   struct ExportButton {
     QString Text, ToolTip;
     std::function<void()> Action;
@@ -272,7 +274,7 @@ void qFlowCenterlinePanelWidget::buildUi()
     auto* button = new QPushButton(e.Text);
     button->setToolTip(e.ToolTip);
     connect(button, &QPushButton::clicked, this, e.Action);
-    exportLayout->addWidget(button);
+    exportLayout->addWidget(button, this->ExportButtons.size() / 3, this->ExportButtons.size() % 3);
     this->ExportButtons.append(button);
   }
   layout->addWidget(exportBox);
@@ -307,6 +309,7 @@ void qFlowCenterlinePanelWidget::setInputFromHost(bool fromHost)
   this->InputBox->setVisible(!fromHost);
   this->EndpointBox->setVisible(!fromHost);
   this->DisplayBox->setVisible(!fromHost);
+  this->updateButtons();
 }
 
 void qFlowCenterlinePanelWidget::setSceneWidget(qFlowCenterlineSceneWidget* scene)
@@ -782,8 +785,10 @@ void qFlowCenterlinePanelWidget::updateButtons()
 {
   const bool running = this->isRunning();
   const int selected = this->selectedEndpointRow();
-  this->ApplyButton->setEnabled(!running && this->Surface && this->Endpoints.size() >= 2);
-  this->ApplyButton->setToolTip(this->Endpoints.size() >= 2
+  // Hosted, the input arrives when Apply is pressed (aboutToApply).
+  const bool inputReady = this->InputFromHost || (this->Surface && this->Endpoints.size() >= 2);
+  this->ApplyButton->setEnabled(!running && inputReady);
+  this->ApplyButton->setToolTip(inputReady
       ? tr("Mesh the lumen, solve the flow and extract the centerline.")
       : tr("Open a surface and place the inlet and at least one outlet first."));
   this->CancelButton->setEnabled(running);

@@ -27,3 +27,8 @@ foreach(group Core Segmentation Surface Boundaries Mesh Flow Isobars Tree Spline
     add_subdirectory(${group})
   endif()
 endforeach()
+
+# The Slicer module (built only with -DSlicer_DIR).
+if(Slicer_DIR)
+  add_subdirectory(SlicerModule)
+endif()

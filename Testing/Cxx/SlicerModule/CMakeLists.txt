@@ -1,0 +1,20 @@
+# The Slicer module's tests, registered as Slicer's own modules register them
+# (only with -DSlicer_DIR). The generic module tests come from
+# slicerMacroBuildLoadableModule(... WITH_GENERIC_TESTS).
+set(KIT qSlicer${MODULE_NAME}Module)
+set(KIT_TEST_SRCS
+  vtkMRMLFlowCenterlineParametersNodeTest1.cxx
+  vtkSlicerFlowCenterlineLogicTest1.cxx
+  qSlicerFlowCenterlineModuleWidgetTest1.cxx
+  )
+slicerMacroConfigureModuleCxxTestDriver(
+  NAME ${KIT}
+  SOURCES ${KIT_TEST_SRCS}
+  TARGET_LIBRARIES FlowCenterlinePhantoms vtkSlicerMarkupsModuleLogic Qt5::Test
+  WITH_VTK_DEBUG_LEAKS_CHECK
+  WITH_VTK_ERROR_OUTPUT_CHECK
+  )
+simple_test(vtkMRMLFlowCenterlineParametersNodeTest1)
+simple_test(vtkSlicerFlowCenterlineLogicTest1)
+simple_test(qSlicerFlowCenterlineModuleWidgetTest1)
+set_tests_properties(vtkSlicerFlowCenterlineLogicTest1 qSlicerFlowCenterlineModuleWidgetTest1 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,66 @@
+#include "qSlicerFlowCenterlineModule.h"
+#include "qSlicerFlowCenterlineModuleWidget.h"
+
+#include "vtkSlicerFlowCenterlineLogic.h"
+
+qSlicerFlowCenterlineModule::qSlicerFlowCenterlineModule(QObject* parent)
+  : Superclass(parent)
+{
+}
+
+qSlicerFlowCenterlineModule::~qSlicerFlowCenterlineModule() = default;
+
+QString qSlicerFlowCenterlineModule::helpText() const
+{
+  return tr("Extracts the centerline of a vessel by simulating steady flow through it: the lumen is meshed "
+            "with tetrahedra, the Stokes (or Navier-Stokes) flow from the inlet to the outlets is solved, and "
+            "the centers of the surfaces of equal pressure are joined into a branch tree and fitted with "
+            "Catmull-Rom splines.<br>"
+            "Input: a vessel model or a segmentation segment, and a point list with one unselected point at "
+            "the inlet and selected points at the outlets.<br>"
+            "Output: a centerline model (Radius, Pressure, Abscissa per point), one curve per branch in a "
+            "folder tree that mirrors the branch tree, and a measurement table.");
+}
+
+QString qSlicerFlowCenterlineModule::acknowledgementText() const
+{
+  return tr("Method: centerline extraction from the isobaric surfaces of a steady flow simulation "
+            "(finite volume method, marching tetrahedra, Catmull-Rom splines). SlicerFlowCenterline project.");
+}
+
+QStringList qSlicerFlowCenterlineModule::contributors() const
+{
+  return QStringList() << QString("SlicerFlowCenterline developers");
+}
+
+QIcon qSlicerFlowCenterlineModule::icon() const
+{
+  return QIcon(":/Icons/FlowCenterline.png");
+}
+
+QStringList qSlicerFlowCenterlineModule::categories() const
+{
+  return QStringList() << "Vascular Modeling";
+}
+
+QStringList qSlicerFlowCenterlineModule::dependencies() const
+{
+  // Markups: the endpoint list and the branch curves. Segmentations: the
+  // closed-surface representation of a segment.
+  return QStringList() << "Markups" << "Segmentations";
+}
+
+void qSlicerFlowCenterlineModule::setup()
+{
+  this->Superclass::setup();
+}
+
+qSlicerAbstractModuleRepresentation* qSlicerFlowCenterlineModule::createWidgetRepresentation()
+{
+  return new qSlicerFlowCenterlineModuleWidget;
+}
+
+vtkMRMLAbstractLogic* qSlicerFlowCenterlineModule::createLogic()
+{
+  return vtkSlicerFlowCenterlineLogic::New();
+}
