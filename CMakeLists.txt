@@ -73,16 +73,20 @@ if(Slicer_DIR)
   add_subdirectory(MRML) # before Logic/, whose module logic includes it
 endif()
 add_subdirectory(Logic)
+if(Slicer_DIR)
+  set(FLOWCENTERLINE_WIDGETS_LIBRARY qSlicer${MODULE_NAME}ModuleWidgets)
+else()
+  set(FLOWCENTERLINE_WIDGETS_LIBRARY FlowCenterlineWidgets)
+endif()
 if(Qt5_FOUND AND TARGET VTK::GUISupportQt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Widgets/CMakeLists.txt)
   add_subdirectory(Widgets)
 endif()
 
 # The Slicer module: MRML node, module logic (in Logic/), module and widget.
 if(Slicer_DIR)
-  if(NOT TARGET FlowCenterlineWidgets)
+  if(NOT TARGET ${FLOWCENTERLINE_WIDGETS_LIBRARY})
     message(FATAL_ERROR "The Slicer module needs the Widgets/ panel: Qt5 and VTK::GUISupportQt were not found")
   endif()
-  set_property(GLOBAL APPEND PROPERTY Slicer_TARGETS FlowCenterlineWidgets)
   slicerMacroBuildLoadableModule(
     NAME ${MODULE_NAME}
     TITLE "Flow Centerline"
@@ -94,7 +98,7 @@ if(Slicer_DIR)
       qSlicerFlowCenterlineModule.cxx qSlicerFlowCenterlineModule.h
       qSlicerFlowCenterlineModuleWidget.cxx qSlicerFlowCenterlineModuleWidget.h
     MOC_SRCS qSlicerFlowCenterlineModule.h qSlicerFlowCenterlineModuleWidget.h
-    TARGET_LIBRARIES vtkSlicer${MODULE_NAME}ModuleLogic FlowCenterlineWidgets qSlicerMarkupsModuleWidgets
+    TARGET_LIBRARIES vtkSlicer${MODULE_NAME}ModuleLogic ${FLOWCENTERLINE_WIDGETS_LIBRARY} qSlicerMarkupsModuleWidgets
     RESOURCES Resources/qSlicerFlowCenterlineModule.qrc
     WITH_GENERIC_TESTS
     )

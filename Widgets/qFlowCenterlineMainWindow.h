@@ -1,4 +1,5 @@
 #pragma once
+#include "qFlowCenterlineWidgetsExport.h"
 // The standalone viewer's window: the 3D view beside the panel, a File menu,
 // and drag and drop of surfaces (.stl .vtp .obj .ply) and point lists (.mrk.json).
 #include <QElapsedTimer>
@@ -8,7 +9,7 @@ class QTimer;
 class qFlowCenterlinePanelWidget;
 class qFlowCenterlineSceneWidget;
 
-class qFlowCenterlineMainWindow : public QMainWindow {
+class FC_WIDGETS_EXPORT qFlowCenterlineMainWindow : public QMainWindow {
   Q_OBJECT
 public:
   explicit qFlowCenterlineMainWindow(QWidget* parent = nullptr);

@@ -1,4 +1,5 @@
 #pragma once
+#include "qFlowCenterlineWidgetsExport.h"
 // The module panel: endpoints (placed in the 3D view, listed in a table,
 // loaded from and saved to a Slicer point list), the Advanced parameters,
 // Apply / Cancel with progress, the branch table and the exports.
@@ -32,7 +33,7 @@ class qFlowCenterlineParametersWidget;
 class qFlowCenterlineSceneWidget;
 class vtkPolyData;
 
-class qFlowCenterlinePanelWidget : public QWidget {
+class FC_WIDGETS_EXPORT qFlowCenterlinePanelWidget : public QWidget {
   Q_OBJECT
 public:
   explicit qFlowCenterlinePanelWidget(QWidget* parent = nullptr);

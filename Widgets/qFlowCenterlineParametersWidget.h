@@ -1,4 +1,5 @@
 #pragma once
+#include "qFlowCenterlineWidgetsExport.h"
 // The "Advanced" parameters of a run: levels, tree thresholds, mesh size and
 // fluid. Every field has a tooltip saying what it changes and in which unit;
 // the defaults are those of fc::PipelineParameters.
@@ -11,7 +12,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
 
-class qFlowCenterlineParametersWidget : public QWidget {
+class FC_WIDGETS_EXPORT qFlowCenterlineParametersWidget : public QWidget {
   Q_OBJECT
 public:
   explicit qFlowCenterlineParametersWidget(QWidget* parent = nullptr);

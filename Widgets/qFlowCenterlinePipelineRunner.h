@@ -1,4 +1,5 @@
 #pragma once
+#include "qFlowCenterlineWidgetsExport.h"
 // Runs fc::FlowCenterlinePipeline in a worker thread so the window stays
 // responsive. Progress arrives as signals in the owner's thread, coalesced:
 // at most one every ProgressIntervalMs, always the latest (each update
@@ -28,7 +29,7 @@ struct qFlowCenterlineRunResult {
   vtkSmartPointer<vtkPolyData> Isobars;
 };
 
-class qFlowCenterlinePipelineRunner : public QObject {
+class FC_WIDGETS_EXPORT qFlowCenterlinePipelineRunner : public QObject {
   Q_OBJECT
 public:
   // Shortest time between two progressChanged signals.

@@ -1,4 +1,5 @@
 #pragma once
+#include "qFlowCenterlineWidgetsExport.h"
 // The 3D view: the vessel surface, the endpoints the user places on it, and
 // the result (centerline tubes coloured by radius or pressure, isobaric
 // surfaces, one highlighted branch).
@@ -23,7 +24,7 @@ class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
 
-class qFlowCenterlineSceneWidget : public QWidget {
+class FC_WIDGETS_EXPORT qFlowCenterlineSceneWidget : public QWidget {
   Q_OBJECT
 public:
   enum class ColorBy { Radius, Pressure };
