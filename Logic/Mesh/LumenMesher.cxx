@@ -273,7 +273,8 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     {
       // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
       // intersecting PLC, so look for intersections first (our grid search
-      // takes ~20 ms on the aorta; TetGen's own -d check took ~0.5 s).
+      // takes ~20 ms on the aorta; TetGen's own -d check ~0.4 s, so it runs
+      // only to confirm what the grid search finds).
       std::vector<Eigen::Vector3d> points(numberOfPoints);
       for (vtkIdType v = 0; v < numberOfPoints; ++v)
       {
@@ -286,7 +287,17 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
         triangles[c] = {static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2])};
       }
       const std::vector<TriangleIntersection> intersections = FindSelfIntersections(points, triangles, 1000, progress);
-      if (!intersections.empty())
+      // The grid test works in floating point with tolerances: triangles that
+      // only touch (a flat cap meeting a wall that bends at the rim) can read
+      // as crossing. TetGen's exact -d check decides those few cases.
+      bool confirmed = !intersections.empty();
+      if (confirmed)
+      {
+        tetgenio exact;
+        RunTetGen("pdzQ", in, exact);
+        confirmed = exact.numberoftrifaces > 0;
+      }
+      if (confirmed)
       {
         const std::string count = intersections.size() >= 1000 ? "1000 or more" : std::to_string(intersections.size());
         throw ComputeError("Tetrahedral meshing failed: " + TetGenErrorMeaning(3) + " (" + count +
