@@ -38,3 +38,12 @@ foreach(check ${checks})
       RESOURCE_LOCK CommandLineExtractFolder)
   endif()
 endforeach()
+
+# Under the sanitizers the X/OpenGL driver that VTK loads for rendering keeps a
+# few small allocations past its unloading (an "<unknown module>" no
+# suppression can name; see Testing/Cxx/Report): no leak checking for this
+# rendering run only, every other AddressSanitizer and UBSan check stays on.
+if(FLOWCENTERLINE_ENABLE_SANITIZERS AND "report" IN_LIST checks)
+  set_tests_properties(CommandLine.report PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:strict_string_checks=1")
+endif()
