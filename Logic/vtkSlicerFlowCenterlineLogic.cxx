@@ -219,8 +219,7 @@ fc::PipelineParameters vtkSlicerFlowCenterlineLogic::GetPipelineParameters(vtkMR
   p.Centerline.RetetrahedralizeSamples = node->GetRetetrahedralizeSamples();
   p.Centerline.MinimumTetrahedronQuality = node->GetMinimumTetrahedronQuality();
   p.Mesh.CellsAcrossDiameter = node->GetCellsAcrossDiameter();
-  // The surface is kept as given when it already resolves the requested size.
-  p.Mesh.MinimumCellsAcrossDiameter = std::min(p.Mesh.MinimumCellsAcrossDiameter, p.Mesh.CellsAcrossDiameter);
+  fc::KeepSurfaceAtRequestedSize(p.Mesh);
   p.Mesh.CheckSelfIntersections = node->GetCheckSelfIntersections();
   p.Flow.FlowModel = node->GetNavierStokes() ? fc::FlowParameters::Model::NavierStokes : fc::FlowParameters::Model::Stokes;
   p.Flow.Viscosity = node->GetViscosity();

@@ -128,8 +128,7 @@ fc::PipelineParameters qFlowCenterlineParametersWidget::parameters() const
   p.Centerline.RetetrahedralizeSamples = this->Retetrahedralize->isChecked();
   p.Centerline.MinimumTetrahedronQuality = this->MinQuality->value();
   p.Mesh.CellsAcrossDiameter = this->CellsAcross->value();
-  // The surface is kept as given when it already resolves the requested size.
-  p.Mesh.MinimumCellsAcrossDiameter = std::min(p.Mesh.MinimumCellsAcrossDiameter, p.Mesh.CellsAcrossDiameter);
+  fc::KeepSurfaceAtRequestedSize(p.Mesh);
   p.Mesh.CheckSelfIntersections = this->IntersectionCheck->isChecked();
   p.Flow.FlowModel =
     this->FlowModel->currentIndex() == 1 ? fc::FlowParameters::Model::NavierStokes : fc::FlowParameters::Model::Stokes;

@@ -1,6 +1,7 @@
 #pragma once
 // How fine the lumen mesh is. Sizes follow the local vessel radius so a thin
 // branch gets as many cells across as the trunk.
+#include <algorithm>
 
 namespace fc {
 
@@ -26,5 +27,14 @@ struct MeshParameters {
   // clean (phantoms).
   bool CheckSelfIntersections = true;
 };
+
+// For a requested size coarser than MinimumCellsAcrossDiameter (the panel's
+// and Slicer's "cells across" field): keep the surface as given whenever it
+// already resolves the requested size.
+inline void KeepSurfaceAtRequestedSize(MeshParameters& parameters)
+{
+  parameters.MinimumCellsAcrossDiameter =
+    std::min(parameters.MinimumCellsAcrossDiameter, parameters.CellsAcrossDiameter);
+}
 
 } // namespace fc
