@@ -101,7 +101,7 @@ Labelmap input (NRRD, NIfTI .nii/.nii.gz, MetaImage .mha/.mhd, Slicer .seg.nrrd)
   The surface is built in the image's physical (LPS) space.
 
 Mesh:
-  --cells-across N         cells across the local vessel diameter inside the lumen (default 10)
+  --cells-across N         cells across the local vessel diameter inside the lumen (default 8)
   --min-cells-across N     the input surface is kept when it resolves this many (default 6);
                            coarser surfaces are refined to --cells-across
   --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)

@@ -13,34 +13,60 @@ struct KrylovResult {
   bool Converged = false;
 };
 
+namespace krylov {
+
+// b = 0: x = 0 is the solution, with no iteration.
+inline bool SolvedByZero(const Eigen::VectorXd& b, Eigen::VectorXd& x, KrylovResult& result)
+{
+  if (b.norm() != 0)
+  {
+    return false;
+  }
+  x.setZero();
+  result.Converged = true;
+  return true;
+}
+
+// Records and reports the residual of this iteration; true when the
+// iterations must stop: converged, or the residual is no longer finite.
+template <class Monitor>
+bool Stop(KrylovResult& result, double residualNorm, double bNorm, double tolerance, const Monitor& monitor)
+{
+  result.RelativeResidual = residualNorm / bNorm;
+  monitor(result.Iterations, result.RelativeResidual);
+  result.Converged = result.RelativeResidual < tolerance;
+  return result.Converged || !std::isfinite(result.RelativeResidual);
+}
+
+// The iteration limit reached: the final residual decides.
+inline KrylovResult Finish(KrylovResult result, double residualNorm, double bNorm, double tolerance)
+{
+  result.RelativeResidual = residualNorm / bNorm;
+  result.Converged = result.RelativeResidual < tolerance;
+  return result;
+}
+
+} // namespace krylov
+
 // Preconditioned conjugate gradients for a symmetric positive definite operator.
 template <class Operator, class Preconditioner, class Monitor>
 KrylovResult PreconditionedConjugateGradient(const Operator& apply, const Preconditioner& precondition,
   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations, const Monitor& monitor)
 {
   KrylovResult result;
-  const double bNorm = b.norm();
-  if (bNorm == 0)
+  if (krylov::SolvedByZero(b, x, result))
   {
-    x.setZero();
-    result.Converged = true;
     return result;
   }
+  const double bNorm = b.norm();
   Eigen::VectorXd r = b - apply(x);
   Eigen::VectorXd z = precondition(r);
   Eigen::VectorXd d = z;
   double rz = r.dot(z);
   for (result.Iterations = 0; result.Iterations < maxIterations; ++result.Iterations)
   {
-    result.RelativeResidual = r.norm() / bNorm;
-    monitor(result.Iterations, result.RelativeResidual);
-    if (!std::isfinite(result.RelativeResidual))
+    if (krylov::Stop(result, r.norm(), bNorm, tolerance, monitor))
     {
-      return result;
-    }
-    if (result.RelativeResidual < tolerance)
-    {
-      result.Converged = true;
       return result;
     }
     const Eigen::VectorXd q = apply(d);
@@ -52,9 +78,7 @@ KrylovResult PreconditionedConjugateGradient(const Operator& apply, const Precon
     d = z + (rzNext / rz) * d;
     rz = rzNext;
   }
-  result.RelativeResidual = r.norm() / bNorm;
-  result.Converged = result.RelativeResidual < tolerance;
-  return result;
+  return krylov::Finish(result, r.norm(), bNorm, tolerance);
 }
 
 // Right-preconditioned BiCGSTAB for the non-symmetric (Oseen) Schur complement.
@@ -63,13 +87,11 @@ KrylovResult PreconditionedBiCGStab(const Operator& apply, const Preconditioner&
   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations, const Monitor& monitor)
 {
   KrylovResult result;
-  const double bNorm = b.norm();
-  if (bNorm == 0)
+  if (krylov::SolvedByZero(b, x, result))
   {
-    x.setZero();
-    result.Converged = true;
     return result;
   }
+  const double bNorm = b.norm();
   Eigen::VectorXd r = b - apply(x);
   const Eigen::VectorXd rHat = r;
   double rho = 1, alpha = 1, omega = 1;
@@ -77,15 +99,8 @@ KrylovResult PreconditionedBiCGStab(const Operator& apply, const Preconditioner&
   Eigen::VectorXd p = Eigen::VectorXd::Zero(b.size());
   for (result.Iterations = 0; result.Iterations < maxIterations; ++result.Iterations)
   {
-    result.RelativeResidual = r.norm() / bNorm;
-    monitor(result.Iterations, result.RelativeResidual);
-    if (!std::isfinite(result.RelativeResidual))
+    if (krylov::Stop(result, r.norm(), bNorm, tolerance, monitor))
     {
-      return result;
-    }
-    if (result.RelativeResidual < tolerance)
-    {
-      result.Converged = true;
       return result;
     }
     const double rhoNext = rHat.dot(r);
@@ -111,9 +126,7 @@ KrylovResult PreconditionedBiCGStab(const Operator& apply, const Preconditioner&
       return result;
     }
   }
-  result.RelativeResidual = r.norm() / bNorm;
-  result.Converged = result.RelativeResidual < tolerance;
-  return result;
+  return krylov::Finish(result, r.norm(), bNorm, tolerance);
 }
 
 // SIMPLE pressure correction in pressure space, with exact momentum solves:
@@ -129,25 +142,16 @@ KrylovResult SimplePressureCorrection(const Operator& apply, const Preconditione
   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations, const Monitor& monitor)
 {
   KrylovResult result;
-  const double bNorm = b.norm();
-  if (bNorm == 0)
+  if (krylov::SolvedByZero(b, x, result))
   {
-    x.setZero();
-    result.Converged = true;
     return result;
   }
+  const double bNorm = b.norm();
   Eigen::VectorXd r = b - apply(x);
   for (result.Iterations = 0; result.Iterations < maxIterations; ++result.Iterations)
   {
-    result.RelativeResidual = r.norm() / bNorm;
-    monitor(result.Iterations, result.RelativeResidual);
-    if (!std::isfinite(result.RelativeResidual))
+    if (krylov::Stop(result, r.norm(), bNorm, tolerance, monitor))
     {
-      return result;
-    }
-    if (result.RelativeResidual < tolerance)
-    {
-      result.Converged = true;
       return result;
     }
     const Eigen::VectorXd z = correct(r);
@@ -161,9 +165,7 @@ KrylovResult SimplePressureCorrection(const Operator& apply, const Preconditione
     x += alpha * z;
     r -= alpha * q;
   }
-  result.RelativeResidual = r.norm() / bNorm;
-  result.Converged = result.RelativeResidual < tolerance;
-  return result;
+  return krylov::Finish(result, r.norm(), bNorm, tolerance);
 }
 
 } // namespace fc

@@ -6,8 +6,11 @@
 namespace fc {
 
 struct MeshParameters {
-  // Edge length at the wall = local diameter / CellsAcrossDiameter.
-  double CellsAcrossDiameter = 10;
+  // Edge length at the wall = local diameter / CellsAcrossDiameter. 8, not 10:
+  // on the aorta the centerline moves 0.004 mm (0.256 -> 0.260 mm from VMTK's)
+  // while extraction takes 1.3 instead of 2.4 s; Poiseuille's pressure drop
+  // errs +1.0 instead of +0.7 % (measured, see Testing/Benchmark).
+  double CellsAcrossDiameter = 8;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise TetGen refines it to the CellsAcrossDiameter size.

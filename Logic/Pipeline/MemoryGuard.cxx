@@ -25,7 +25,7 @@ namespace {
 // TetGen's quality mesh with LumenMesher's size field holds about 3.3 times
 // as many tetrahedra as regular ones of the local edge length would fill:
 // measured 0.29-0.33 x on the straight tube (10 and 16 cells across), the Y
-// bifurcation, the stenosis and the aorta (48k estimated uncalibrated, 163k
+// bifurcation, the stenosis and the aorta (48k estimated uncalibrated, 163k at 10 cells across
 // meshed). Coarse runs that keep the input surface (-Y) get up to twice the
 // estimate, but those are small.
 const double RegularTetrahedronVolume = 1.0 / (6.0 * std::sqrt(2.0));

@@ -55,6 +55,25 @@ inline std::string OutputFile(const char* name)
 {
   return std::string(FLOWCENTERLINE_TEST_OUTPUT_DIR) + "/" + name;
 }
+// The message of the ExceptionType that call() throws, printed; "" when it throws none.
+template <class ExceptionType, class Call>
+std::string ErrorMessage(const Call& call)
+{
+  try
+  {
+    call();
+  }
+  catch (const ExceptionType& error)
+  {
+    std::printf("%s\n", error.what());
+    return error.what();
+  }
+  return std::string();
+}
+inline bool Contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
 } // namespace fctest
 
 // Skips the test (CTest SKIP_RETURN_CODE 77) when real data is absent.

@@ -14,22 +14,10 @@ namespace {
 
 std::string ErrorOf(vtkPolyData* surface, const std::vector<Eigen::Vector3d>& endpoints)
 {
-  try
-  {
-    fc::CutAndCapBoundaries(surface, endpoints);
-  }
-  catch (const fc::InputError& error)
-  {
-    std::printf("%s\n", error.what());
-    return error.what();
-  }
-  return std::string();
+  return fctest::ErrorMessage<fc::InputError>([&] { fc::CutAndCapBoundaries(surface, endpoints); });
 }
 
-bool Contains(const std::string& text, const std::string& part)
-{
-  return text.find(part) != std::string::npos;
-}
+using fctest::Contains;
 
 std::string Where(const Eigen::Vector3d& p)
 {

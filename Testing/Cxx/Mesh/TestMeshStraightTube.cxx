@@ -101,7 +101,8 @@ int main()
   fine.CellsAcrossDiameter = 14;
   const fc::TetMesh fineMesh = fc::MeshLumen(fc::MakeStraightTube(radius, 2.0).Capped, fine);
   const fc::TetMesh coarseMesh = fc::MeshLumen(fc::MakeStraightTube(radius, 2.0).Capped);
-  std::printf("L=2: %d tetrahedra at 10 cells across, %d at 14\n", coarseMesh.NumberOfTetrahedra(),
+  std::printf("L=2: %d tetrahedra at %g cells across (the default), %d at 14\n", coarseMesh.NumberOfTetrahedra(),
+    fc::MeshParameters().CellsAcrossDiameter,
     fineMesh.NumberOfTetrahedra());
   FC_CHECK(fineMesh.NumberOfTetrahedra() > coarseMesh.NumberOfTetrahedra());
 

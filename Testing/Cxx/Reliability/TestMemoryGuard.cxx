@@ -40,7 +40,9 @@ int main()
   FC_CHECK(CheckEstimate(y.Capped, 10, "Y bifurcation") == EXIT_SUCCESS);
 
   // The lumen volume is the cylinder's.
-  const fc::MemoryEstimate estimate = MemoryGuard::Estimate(tube.Capped, fc::MeshParameters());
+  fc::MeshParameters base;
+  base.CellsAcrossDiameter = 10;
+  const fc::MemoryEstimate estimate = MemoryGuard::Estimate(tube.Capped, base);
   FC_CHECK_NEAR(estimate.LumenVolume, M_PI * 4 * 20, 0.02 * M_PI * 4 * 20);
   // Twice the cells across: about eight times the tetrahedra.
   fc::MeshParameters fine;
@@ -48,7 +50,7 @@ int main()
   FC_CHECK_NEAR(MemoryGuard::Estimate(tube.Capped, fine).Tetrahedra / estimate.Tetrahedra, 8.0, 0.5);
 
   // Over the limit: refused, saying what to change; under it: accepted.
-  MemoryGuard::CheckOrThrow(tube.Capped, fc::MeshParameters(), estimate.Bytes * 1.01);
+  MemoryGuard::CheckOrThrow(tube.Capped, base, estimate.Bytes * 1.01);
   bool refused = false;
   try
   {
@@ -102,9 +104,10 @@ int main()
     const fc::CappedSurface capped = fc::CutAndCapBoundaries(fc::ReadSurface(aorta),
       { { 221.48, 181.08, 22.50 }, { 235.55, 98.44, 30.27 }, { 209.18, 100.82, 33.00 } });
     const fc::MemoryEstimate a = MemoryGuard::Estimate(capped, fc::MeshParameters());
-    std::printf("aorta, 10 cells across: estimated %.0f tetrahedra (meshed: 163k), %s\n", a.Tetrahedra,
-      MemoryGuard::FormatSize(a.Bytes).c_str());
-    FC_CHECK(a.Tetrahedra > 163000 / 2.0 && a.Tetrahedra < 163000 * 2.0);
+    // Meshed at the default 8 cells across: 96,751 tetrahedra.
+    std::printf("aorta, %g cells across: estimated %.0f tetrahedra (meshed: 96.8k), %s\n",
+      fc::MeshParameters().CellsAcrossDiameter, a.Tetrahedra, MemoryGuard::FormatSize(a.Bytes).c_str());
+    FC_CHECK(a.Tetrahedra > 96751 / 2.0 && a.Tetrahedra < 96751 * 2.0);
   }
   return EXIT_SUCCESS;
 }

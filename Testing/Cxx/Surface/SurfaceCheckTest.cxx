@@ -55,22 +55,10 @@ vtkSmartPointer<vtkPolyData> Edited(vtkPolyData* input, Edit edit)
 
 std::string ErrorOf(vtkPolyData* surface)
 {
-  try
-  {
-    fc::RequireClosedManifoldSingleComponent(surface, "test surface");
-  }
-  catch (const fc::InputError& error)
-  {
-    std::printf("%s\n", error.what());
-    return error.what();
-  }
-  return std::string();
+  return fctest::ErrorMessage<fc::InputError>([&] { fc::RequireClosedManifoldSingleComponent(surface, "test surface"); });
 }
 
-bool Contains(const std::string& text, const std::string& part)
-{
-  return text.find(part) != std::string::npos;
-}
+using fctest::Contains;
 
 } // namespace
 

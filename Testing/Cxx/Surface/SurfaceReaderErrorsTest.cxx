@@ -22,22 +22,10 @@ namespace {
 
 std::string ErrorOf(const std::string& path)
 {
-  try
-  {
-    fc::ReadSurface(path);
-  }
-  catch (const fc::InputError& error)
-  {
-    std::printf("%s\n", error.what());
-    return error.what();
-  }
-  return std::string();
+  return fctest::ErrorMessage<fc::InputError>([&] { fc::ReadSurface(path); });
 }
 
-bool Contains(const std::string& text, const std::string& part)
-{
-  return text.find(part) != std::string::npos;
-}
+using fctest::Contains;
 
 void WriteText(const std::string& path, const std::string& text)
 {
