@@ -8,5 +8,5 @@ add_library(FlowCenterlineSegmentation STATIC
 target_include_directories(FlowCenterlineSegmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineSegmentation
   PUBLIC FlowCenterlineCore VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeneral ${ITK_LIBRARIES})
+  PRIVATE FlowCenterlineSurface VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeneral ${ITK_LIBRARIES})
 set_target_properties(FlowCenterlineSegmentation PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,4 +1,5 @@
 #include "LabelmapSurface.h"
+#include "SurfaceCheck.h"
 #include "Errors.h"
 
 #include <vtkCellArray.h>
@@ -207,19 +208,39 @@ LabelmapSurface ExtractLabelmapSurface(const BinaryLabelmap& labelmap, const Lab
   {
     progress.Report("Labelmap surface", 0.7, "decimation");
     // DecimatePro removes vertices and never moves the ones it keeps, so
-    // the half-voxel bound holds at every vertex; topology is preserved.
-    vtkNew<vtkDecimatePro> decimate;
-    decimate->SetInputData(surface);
-    decimate->SetTargetReduction(1.0 - static_cast<double>(parameters.TargetTriangles) / triangles);
-    decimate->PreserveTopologyOn();
-    decimate->SplittingOff();
-    decimate->BoundaryVertexDeletionOff();
-    decimate->SetErrorIsAbsolute(1);
-    decimate->SetAbsoluteError(parameters.DecimationError);
-    decimate->SetFeatureAngle(60);
-    decimate->Update();
-    surface = vtkSmartPointer<vtkPolyData>::New();
-    surface->DeepCopy(decimate->GetOutput());
+    // the half-voxel bound holds at every vertex. Its collapses can still,
+    // rarely, leave an edge shared by four triangles where two vessels run
+    // close (a generated tree labelmap: the same edge at 100 to 80 % of the
+    // reduction, none at 70 %): then a smaller reduction, in the end none.
+    const double reduction = 1.0 - static_cast<double>(parameters.TargetTriangles) / triangles;
+    bool decimated = false;
+    for (double factor : { 1.0, 0.9, 0.8, 0.7, 0.5 })
+    {
+      vtkNew<vtkDecimatePro> decimate;
+      decimate->SetInputData(surface);
+      decimate->SetTargetReduction(factor * reduction);
+      decimate->PreserveTopologyOn();
+      decimate->SplittingOff();
+      decimate->BoundaryVertexDeletionOff();
+      decimate->SetErrorIsAbsolute(1);
+      decimate->SetAbsoluteError(parameters.DecimationError);
+      decimate->SetFeatureAngle(60);
+      decimate->Update();
+      const SurfaceDefects defects = AnalyseSurface(decimate->GetOutput());
+      if (defects.IsClosedManifoldSingleComponent() && defects.NumberOfInconsistentEdges == 0)
+      {
+        surface = vtkSmartPointer<vtkPolyData>::New();
+        surface->DeepCopy(decimate->GetOutput());
+        decimated = true;
+        break;
+      }
+      progress.Check();
+    }
+    if (!decimated)
+    {
+      result.Notes.push_back("the lumen surface was kept at full resolution (" + FormatCount(triangles) +
+        " triangles): decimating it broke its topology");
+    }
   }
   progress.Check();
 
