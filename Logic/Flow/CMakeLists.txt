@@ -3,6 +3,7 @@ add_library(FlowCenterlineFlow STATIC
   DualMeshOperators.cxx
   FlowBoundaryConditions.cxx
   FlowSolver.cxx
+  LocalVesselRadius.cxx
   FlowFieldWriter.cxx
 )
 target_include_directories(FlowCenterlineFlow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

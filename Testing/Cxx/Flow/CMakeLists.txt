@@ -10,3 +10,5 @@ if(TARGET FlowCenterlineBoundaries AND TARGET FlowCenterlineSurface)
 endif()
 flowcenterline_add_test(FlowSimpleTest SOURCES FlowSimpleTest.cxx
   LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
+flowcenterline_add_test(TestLocalVesselRadius SOURCES TestLocalVesselRadius.cxx
+  LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
