@@ -2,8 +2,11 @@
 // Isobaric surfaces of a pressure field on a tetrahedral mesh, split into
 // connected pieces: the output of marching tetrahedra and the input of the
 // centerline tree. One piece is one cross-section of one vessel branch.
+#include "TetFaces.h"
+
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace fc {
@@ -40,6 +43,9 @@ struct IsobarSet {
   std::vector<int> TrianglePiece;             // piece index of each triangle
   std::vector<int> TriangleTetrahedron;       // mesh tetrahedron each triangle was cut from
   std::vector<IsobarPiece> Pieces;            // sorted by level, then by first mesh tet
+  // The faces of the mesh the isobars were cut from: the isobar topology and
+  // the tree need them, and further extractions on the same mesh reuse them.
+  std::shared_ptr<const TetFaces> MeshFaces;
 
   const Eigen::Vector3d& Center(int piece, IsobarCenter center) const
   {

@@ -140,7 +140,11 @@ void MarkCrossSections(IsobarSet& isobars, const TetMesh& mesh, const std::vecto
       tetHigh[t] = std::max(tetHigh[t], pressure[tet[k]]);
     }
   }
-  const TetFaces tetFaces = FindTetFaces(mesh);
+  if (!isobars.MeshFaces)
+  {
+    isobars.MeshFaces = std::make_shared<const TetFaces>(FindTetFaces(mesh));
+  }
+  const TetFaces& tetFaces = *isobars.MeshFaces;
   std::vector<InteriorFace> interior;
   interior.reserve(tetFaces.Interior.size());
   for (const TetFaces::Shared& face : tetFaces.Interior)

@@ -16,7 +16,8 @@ namespace fc {
 // with a cap face (a piece cut by a cap is part of a section). Two sweeps of a union-find over the
 // tetrahedra (descending, then ascending levels) answer every piece in
 // O(tetrahedra log tetrahedra). A mesh without tagged cap faces (mesh.Faces,
-// FaceBoundaryIds) leaves the side it cannot check marked true.
+// FaceBoundaryIds) leaves the side it cannot check marked true. Uses
+// isobars.MeshFaces, finding them first when they are not set.
 void MarkCrossSections(IsobarSet& isobars, const TetMesh& mesh, const std::vector<double>& pressure);
 
 } // namespace fc

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace fc {
 
@@ -27,7 +28,7 @@ struct RawTriangle {
 } // namespace
 
 IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressure,
-  const std::vector<double>& levels, const Progress& progress)
+  const std::vector<double>& levels, const Progress& progress, std::shared_ptr<const TetFaces> meshFaces)
 {
   const int numberOfPoints = mesh.NumberOfPoints();
   if (static_cast<int>(pressure.size()) != numberOfPoints)
@@ -54,10 +55,34 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
 
   IsobarSet result;
   result.Levels = levels;
+  result.MeshFaces = std::move(meshFaces);
   if (levels.empty())
   {
     return result;
   }
+
+  // A level crosses a triangle on 0 or 2 of its edges, so an isobar vertex on
+  // a mesh boundary edge has an isobar edge on the boundary face beside it,
+  // used by one isobar triangle only: the piece is open. Its vertices say
+  // whether a piece is a cross-section or a closed bubble. The faces of one
+  // tetrahedron only are the boundary (of any mesh, also a re-tetrahedralized one).
+  if (!result.MeshFaces)
+  {
+    result.MeshFaces = std::make_shared<const TetFaces>(FindTetFaces(mesh));
+  }
+  std::unordered_set<unsigned long long> boundaryEdges;
+  std::vector<char> onBoundary(static_cast<size_t>(numberOfPoints), 0);
+  for (const TetFaces::Single& face : result.MeshFaces->Boundary)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = std::min(face.Vertices[k], face.Vertices[(k + 1) % 3]);
+      const int b = std::max(face.Vertices[k], face.Vertices[(k + 1) % 3]);
+      boundaryEdges.insert(static_cast<unsigned long long>(a) * numberOfPoints + b);
+      onBoundary[a] = onBoundary[b] = 1;
+    }
+  }
+  std::vector<char> vertexOnBoundary; // per isobar vertex
 
   // The levels an edge (a, b) with p[a] < p[b] crosses are those in
   // (p[a], p[b]]: a contiguous index range. All of them get their vertex the
@@ -83,10 +108,13 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
       const Eigen::Vector3d& pa = mesh.Points[a];
       const Eigen::Vector3d& pb = mesh.Points[b];
       const double dp = pressure[b] - pressure[a];
+      const char boundary = onBoundary[a] && onBoundary[b] &&
+        boundaryEdges.count(static_cast<unsigned long long>(std::min(a, b)) * numberOfPoints + std::max(a, b));
       for (int m = lo; m < hi; ++m)
       {
         const double t = (levels[m] - pressure[a]) / dp;
         result.Points.push_back(pa + t * (pb - pa));
+        vertexOnBoundary.push_back(boundary);
       }
       found = edgeFirstVertex.emplace(key, first).first;
     }
@@ -219,30 +247,12 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
   triangles.shrink_to_fit();
   progress.Check();
 
-  // Boundary edges (used by one triangle) tell a cross-section from a closed bubble.
-  std::unordered_map<unsigned long long, int> edgeUse;
-  edgeUse.reserve(result.Triangles.size() * 2);
-  for (const auto& triangle : result.Triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = std::min(triangle[k], triangle[(k + 1) % 3]);
-      const int b = std::max(triangle[k], triangle[(k + 1) % 3]);
-      ++edgeUse[static_cast<unsigned long long>(a) * numberOfVertices + b];
-    }
-  }
   std::vector<char> hasBoundaryEdge(numberOfPieces, 0);
   for (size_t i = 0; i < result.Triangles.size(); ++i)
   {
-    const auto& triangle = result.Triangles[i];
-    for (int k = 0; k < 3 && !hasBoundaryEdge[result.TrianglePiece[i]]; ++k)
+    for (int v : result.Triangles[i])
     {
-      const int a = std::min(triangle[k], triangle[(k + 1) % 3]);
-      const int b = std::max(triangle[k], triangle[(k + 1) % 3]);
-      if (edgeUse[static_cast<unsigned long long>(a) * numberOfVertices + b] == 1)
-      {
-        hasBoundaryEdge[result.TrianglePiece[i]] = 1;
-      }
+      hasBoundaryEdge[result.TrianglePiece[i]] |= vertexOnBoundary[v];
     }
   }
 

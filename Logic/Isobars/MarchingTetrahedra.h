@@ -17,9 +17,12 @@ namespace fc {
 // pressure range are computed: the work is proportional to the output.
 // Pieces are the connected components (through shared edge vertices) of each
 // level; triangle normals point downstream (towards lower pressure).
+// meshFaces: FindTetFaces(mesh) when known (IsobarSet::MeshFaces of an
+// earlier extraction on the same mesh); found here otherwise.
 // Throws fc::InputError for a pressure array of the wrong size, non-finite
 // values or unsorted levels.
 IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressure,
-  const std::vector<double>& levels, const Progress& progress = Progress());
+  const std::vector<double>& levels, const Progress& progress = Progress(),
+  std::shared_ptr<const TetFaces> meshFaces = nullptr);
 
 } // namespace fc

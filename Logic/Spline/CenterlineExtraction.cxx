@@ -90,7 +90,8 @@ CenterlineTree TreeForLevels(const TetMesh& mesh, const std::vector<double>& pre
   const std::vector<double>& highest, const std::vector<double>& mean, const CenterlineParameters& parameters,
   const Progress& progress, IsobarSet& isobars)
 {
-  isobars = ExtractIsobars(mesh, pressure, levels, progress);
+  // The mesh's faces, found by the first pass, serve the next ones.
+  isobars = ExtractIsobars(mesh, pressure, levels, progress, isobars.MeshFaces);
   return BuildCenterlineTree(isobars, mesh.Boundaries, highest, mean, parameters.Tree, &mesh, &pressure);
 }
 

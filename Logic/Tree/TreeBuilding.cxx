@@ -47,7 +47,8 @@ namespace {
 // and two tetrahedra sharing a face join in the slabs the face covers.
 class SlabComponents {
 public:
-  SlabComponents(const TetMesh& mesh, const std::vector<double>& pressure, const std::vector<double>& levels)
+  SlabComponents(const TetMesh& mesh, const TetFaces& faces, const std::vector<double>& pressure,
+    const std::vector<double>& levels)
     : Levels(levels), Sets(0)
   {
     const int n = mesh.NumberOfTetrahedra();
@@ -66,7 +67,7 @@ public:
       this->First[t + 1] = this->First[t] + this->Slab(hi) - this->Low[t] + 1;
     }
     this->Sets = DisjointSets(this->First[n]);
-    for (const TetFaces::Shared& face : FindTetFaces(mesh).Interior)
+    for (const TetFaces::Shared& face : faces.Interior)
     {
       const int t = face.T, u = face.U;
       const double lo = std::min({ pressure[face.Vertices[0]], pressure[face.Vertices[1]], pressure[face.Vertices[2]] });
@@ -141,7 +142,9 @@ CenterlineTree BuildIsobarTree(const IsobarSet& isobars, const BoundaryList& bou
     {
       throw InputError("centerline tree: the connectivity link rule needs the mesh and the pressure");
     }
-    SlabComponents slabs(*mesh, *pressure, isobars.Levels);
+    const std::shared_ptr<const TetFaces> faces =
+      isobars.MeshFaces ? isobars.MeshFaces : std::make_shared<const TetFaces>(FindTetFaces(*mesh));
+    SlabComponents slabs(*mesh, *faces, *pressure, isobars.Levels);
     upperComponent.assign(tree.Nodes.size(), -1);
     lowerComponent.assign(tree.Nodes.size(), -1);
     for (size_t n = 0; n < tree.Nodes.size(); ++n)

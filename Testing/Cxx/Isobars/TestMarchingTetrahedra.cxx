@@ -110,6 +110,15 @@ int TestMarchingTetrahedra(int, char*[])
   int closed = 0;
   for (const fc::IsobarPiece& piece : bubble.Pieces) closed += piece.Closed;
   FC_CHECK(bubble.Pieces.size() == 2 && closed == 1);
+  // The mesh faces found for it serve another extraction on the same mesh:
+  // the same pieces, and the faces are not found again.
+  FC_CHECK(bubble.MeshFaces && !bubble.MeshFaces->Boundary.empty());
+  const fc::IsobarSet again = fc::ExtractIsobars(bumped.Mesh, bumped.Pressure, { -4.0 }, fc::Progress(), bubble.MeshFaces);
+  FC_CHECK(again.MeshFaces == bubble.MeshFaces && again.Pieces.size() == 2);
+  for (size_t k = 0; k < again.Pieces.size(); ++k)
+  {
+    FC_CHECK(again.Pieces[k].Closed == bubble.Pieces[k].Closed && again.Pieces[k].Area == bubble.Pieces[k].Area);
+  }
 
   // VTK output.
   vtkSmartPointer<vtkPolyData> polyData = fc::IsobarsToPolyData(isobars);
