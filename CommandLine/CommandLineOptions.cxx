@@ -108,6 +108,8 @@ Mesh:
   --radius-edge-ratio F    TetGen quality bound, > 1.1 (default 1.5)
   --max-edge MM            upper bound on edge lengths, mm (default: none)
   --no-intersection-check  skip TetGen's self-intersection check (faster; unsafe input may crash TetGen)
+  --keep-fine-surface      mesh a surface much finer than the mesh size as it is (slower) instead of
+                           decimating it toward the mesh size, within 5 % of the thinnest radius
   --max-memory SIZE        refuse a run whose mesh would need more (e.g. 8G, 512M; default half the RAM)
 
 Flow (lengths mm, speed mm/s, viscosity Pa*s, density kg/m^3, pressure Pa):
@@ -218,6 +220,7 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
     else if (key == "radius-edge-ratio") p.Mesh.RadiusEdgeRatio = ParseNumber(key, value());
     else if (key == "max-edge") p.Mesh.MaxEdgeLength = ParseNumber(key, value());
     else if (key == "no-intersection-check") p.Mesh.CheckSelfIntersections = false;
+    else if (key == "keep-fine-surface") p.Mesh.CoarsenFineSurface = false;
     else if (key == "max-memory") MemoryGuard::SetLimitBytes(MemoryGuard::ParseSize("--max-memory", value()));
     else if (key == "viscosity") p.Flow.Viscosity = ParseNumber(key, value());
     else if (key == "density") p.Flow.Density = ParseNumber(key, value());

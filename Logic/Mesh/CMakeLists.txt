@@ -3,11 +3,12 @@ add_library(FlowCenterlineMesh STATIC
   LocalRadius.cxx
   LumenMesher.cxx
   SelfIntersections.cxx
+  SurfaceCoarsening.cxx
 )
 target_include_directories(FlowCenterlineMesh PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/../Boundaries) # CappedSurface.h (header only)
 target_link_libraries(FlowCenterlineMesh
   PUBLIC FlowCenterlineCore VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::FiltersGeneral TetGen::TetGen)
+  PRIVATE FlowCenterlineSurface VTK::FiltersCore VTK::FiltersGeneral TetGen::TetGen)
 set_target_properties(FlowCenterlineMesh PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -24,6 +24,10 @@ struct MeshParameters {
   // Edge length toward the axis / edge length at the wall (>= 1): the mesh is
   // finer at the wall, where the velocity gradient is largest.
   double WallRefinement = 1.25;
+  // Decimate a surface much finer than the mesh needs before meshing
+  // (CoarsenFineSurface, in the pipeline): the lumen mesh then follows the
+  // mesh size, not the size of the input's triangles.
+  bool CoarsenFineSurface = true;
   // Look for self-intersections before meshing (FindSelfIntersections, ~30 ms
   // on the aorta). TetGen 1.5 as packaged crashes on a self-intersecting
   // surface instead of reporting it; switch off only for surfaces known to be

@@ -5,6 +5,7 @@
 #include "InscribedRadius.h"
 #include "LumenMesher.h"
 #include "MemoryGuard.h"
+#include "SurfaceCoarsening.h"
 
 #include <vtkPolyData.h>
 
@@ -54,7 +55,18 @@ void FlowCenterlinePipeline::RunFlowStages(
   }
   CheckFlowParameters(parameters.Flow);
   TimeStage(result, "boundaries", [&] {
-    result.Capped = CutAndCapBoundaries(surface, parameters.Endpoints, this->StageProgress(0, BoundariesEnd * share));
+    const Progress progress = this->StageProgress(0, BoundariesEnd * share);
+    result.Capped = CutAndCapBoundaries(surface, parameters.Endpoints, progress);
+    // A surface much finer than the mesh needs is coarsened and cut again.
+    if (parameters.Mesh.CoarsenFineSurface)
+    {
+      if (vtkSmartPointer<vtkPolyData> coarse = CoarsenFineSurface(surface, result.Capped, parameters.Mesh))
+      {
+        progress.Report("Cutting boundaries", 0.5, "surface coarsened from " + std::to_string(surface->GetNumberOfPolys()) +
+          " to " + std::to_string(coarse->GetNumberOfPolys()) + " triangles");
+        result.Capped = CutAndCapBoundaries(coarse, parameters.Endpoints, progress);
+      }
+    }
   });
   TimeStage(result, "mesh", [&] {
     // Refuse a mesh that would not fit in memory before TetGen allocates it.

@@ -9,3 +9,7 @@ if(TARGET FlowCenterlineBoundaries AND TARGET FlowCenterlineSurface)
   target_link_libraries(TestSelfIntersections PRIVATE FlowCenterlineBoundaries FlowCenterlineSurface)
   target_compile_definitions(TestSelfIntersections PRIVATE FC_TEST_AORTA)
 endif()
+if(TARGET FlowCenterlinePipeline)
+  flowcenterline_add_test(TestSurfaceCoarsening SOURCES TestSurfaceCoarsening.cxx
+    LIBRARIES FlowCenterlinePipeline FlowCenterlineMesh FlowCenterlinePhantoms FlowCenterlineSurface)
+endif()

@@ -1,0 +1,204 @@
+#include "SurfaceCoarsening.h"
+#include "LocalRadius.h"
+#include "Boundary.h"
+#include "CappedSurface.h"
+#include "SelfIntersections.h"
+#include "SurfaceCheck.h"
+
+#include <vtkCellData.h>
+#include <vtkGenericCell.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkStaticCellLocator.h>
+#include <vtkNew.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <algorithm>
+
+namespace fc {
+
+namespace {
+
+// Wall triangles the mesh size needs: each wall triangle's area over that of
+// an equilateral triangle of the local edge length.
+double NeededWallTriangles(vtkPolyData* surface, const std::vector<int>& boundaryIds, const std::vector<double>& wallSize)
+{
+  double needed = 0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    if (boundaryIds[c] != WallId)
+    {
+      continue;
+    }
+    surface->GetCellPoints(c, npts, pts);
+    Eigen::Vector3d p[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      surface->GetPoint(pts[i], p[i].data());
+    }
+    const double size = (wallSize[pts[0]] + wallSize[pts[1]] + wallSize[pts[2]]) / 3;
+    needed += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm() / (std::sqrt(3.0) / 4 * size * size);
+  }
+  return needed;
+}
+
+// The topology of `original` (closed, or open with as many rims),
+// manifold, one consistently oriented piece, not crossing itself.
+bool KeepsTopology(vtkPolyData* surface, const SurfaceDefects& original, size_t originalRims)
+{
+  const SurfaceDefects defects = AnalyseSurface(surface);
+  if (defects.NumberOfTriangles == 0 || defects.NumberOfNonManifoldEdges > 0 || defects.NumberOfComponents != 1 ||
+    defects.NumberOfInconsistentEdges > 0 || (defects.NumberOfBoundaryEdges == 0) != (original.NumberOfBoundaryEdges == 0) ||
+    FindOpenRims(surface).size() != originalRims)
+  {
+    return false;
+  }
+  std::vector<Eigen::Vector3d> points(surface->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    surface->GetPoint(p, points[p].data());
+  }
+  std::vector<std::array<int, 3>> triangles(surface->GetNumberOfCells());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    triangles[c] = { static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]) };
+  }
+  return FindSelfIntersections(points, triangles, 1).empty();
+}
+
+vtkSmartPointer<vtkStaticCellLocator> Locator(vtkPolyData* surface)
+{
+  auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  return locator;
+}
+
+// Every point of `points` within `tolerance` of the surface of `locator`,
+// but those `skip` marks.
+bool Within(vtkPolyData* points, vtkStaticCellLocator* locator, double tolerance, const std::vector<char>* skip = nullptr)
+{
+  vtkNew<vtkGenericCell> cell;
+  for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+  {
+    if (skip && (*skip)[p])
+    {
+      continue;
+    }
+    double x[3], closest[3], d2;
+    vtkIdType cellId;
+    int subId;
+    points->GetPoint(p, x);
+    locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+    if (!(d2 <= tolerance * tolerance))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const CappedSurface& capped,
+  const MeshParameters& parameters)
+{
+  vtkPolyData* cappedSurface = capped.Surface;
+  vtkDataArray* tags = cappedSurface ? cappedSurface->GetCellData()->GetArray(BoundaryIdArrayName) : nullptr;
+  if (!surface || !tags || !(parameters.CellsAcrossDiameter > 0))
+  {
+    return nullptr;
+  }
+  std::vector<int> boundaryIds(cappedSurface->GetNumberOfCells());
+  vtkIdType wallTriangles = 0;
+  for (vtkIdType c = 0; c < cappedSurface->GetNumberOfCells(); ++c)
+  {
+    boundaryIds[c] = static_cast<int>(tags->GetTuple1(c));
+    wallTriangles += boundaryIds[c] == WallId ? 1 : 0;
+  }
+  // The wall edge length MeshLumen will ask for.
+  const std::vector<double> localRadius = EstimateLocalRadius(cappedSurface, boundaryIds, capped.Boundaries);
+  std::vector<double> wallSize(localRadius.size());
+  for (size_t v = 0; v < localRadius.size(); ++v)
+  {
+    wallSize[v] = 2 * localRadius[v] / parameters.CellsAcrossDiameter;
+    if (parameters.MaxEdgeLength > 0)
+    {
+      wallSize[v] = std::min(wallSize[v], parameters.MaxEdgeLength);
+    }
+  }
+  const double needed = NeededWallTriangles(cappedSurface, boundaryIds, wallSize);
+  // The kept surface may have edges up to twice the wall size (MeshLumen's
+  // rule); 3.5 x the needed count of equilateral triangles stays well within
+  // it (the aorta subdivided 16-fold: 4.1-4.4 % of R from VMTK's centerline,
+  // 2.5 x: 5.0-5.2 %, measured). Worth it when it at least halves the surface.
+  const double margins[] = { 3.5, 5.0 };
+  if (!(needed > 0) || !(2 * margins[0] * needed < wallTriangles))
+  {
+    return nullptr;
+  }
+  const double thinnest = *std::min_element(localRadius.begin(), localRadius.end());
+
+  // Quadric decimation (volume preserving) keeps well-shaped triangles, which
+  // TetGen can keep as they are (-Y); DecimatePro's slivers made it refine the
+  // wall to more tetrahedra than the fine input had (the subdivided aorta:
+  // 200k instead of 92k, measured). Its result is accepted only within
+  // 5 % of the thinnest radius of the input, both ways.
+  const double tolerance = 0.05 * thinnest;
+  const SurfaceDefects original = AnalyseSurface(surface);
+  // Points the comparison skips: open ends are cut and capped again, so
+  // their rims may move; points no triangle uses are not on the surface.
+  const std::vector<std::vector<vtkIdType>> openRims = FindOpenRims(surface);
+  const size_t rims = openRims.size();
+  std::vector<char> skip(surface->GetNumberOfPoints(), 1);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      skip[pts[i]] = 0;
+    }
+  }
+  for (const auto& rim : openRims)
+  {
+    for (vtkIdType p : rim)
+    {
+      skip[p] = 1;
+    }
+  }
+  vtkNew<vtkStaticCellLocator> inputLocator;
+  inputLocator->SetDataSet(surface);
+  inputLocator->BuildLocator();
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputData(surface);
+  decimate->VolumePreservationOn();
+  for (double margin : margins)
+  {
+    const double kept = margin * needed / wallTriangles; // of every part of the surface alike
+    if (kept >= 0.5)
+    {
+      break;
+    }
+    decimate->SetTargetReduction(1.0 - kept);
+    decimate->Update();
+    vtkPolyData* coarse = decimate->GetOutput();
+    if (KeepsTopology(coarse, original, rims) && Within(coarse, inputLocator, tolerance) &&
+      Within(surface, Locator(coarse), tolerance, &skip))
+    {
+      auto result = vtkSmartPointer<vtkPolyData>::New();
+      result->DeepCopy(coarse);
+      return result;
+    }
+  }
+  return nullptr;
+}
+
+} // namespace fc
