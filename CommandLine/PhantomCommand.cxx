@@ -1,10 +1,9 @@
 // flowcenterline phantom NAME -o FILE: writes one of the project's tubes with
 // an analytic centerline, and prints the --inlet/--outlet options for it.
 #include "AtomicFile.h"
-#include "BranchingPhantoms.h"
 #include "Commands.h"
 #include "Errors.h"
-#include "TubePhantoms.h"
+#include "NamedPhantoms.h"
 
 #include <vtkNew.h>
 #include <vtkSTLWriter.h>
@@ -15,19 +14,6 @@
 #include <string>
 
 namespace fc {
-
-namespace {
-Phantom MakeNamedPhantom(const std::string& name)
-{
-  if (name == "straight") return MakeStraightTube(2.0, 30.0);
-  if (name == "torus") return MakeTorusTube(2.0, 10.0);
-  if (name == "helix") return MakeHelixTube(1.5, 6.0, 12.0, 1.5);
-  if (name == "stenosis") return MakeStenosisTube(2.0, 30.0, 0.7, 8.0);
-  if (name == "y") return MakeYBifurcation(2.0, 1.6, M_PI / 3, 12.0, 12.0);
-  if (name == "trifurcation") return MakeTrifurcation(2.0, { 1.6, 1.2, 1.0 }, 12.0, 12.0);
-  throw InputError("phantom: unknown name '" + name + "' (straight, torus, helix, stenosis, y, trifurcation)");
-}
-} // namespace
 
 int RunPhantomCommand(int argc, char** argv)
 {

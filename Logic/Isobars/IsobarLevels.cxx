@@ -27,6 +27,52 @@ std::vector<double> UniformPressureLevels(double pmin, double pmax, int n)
   return levels;
 }
 
+std::vector<double> EqualVolumePressureLevels(const TetMesh& mesh, const std::vector<double>& pressure,
+  double pmin, double pmax, int n)
+{
+  std::vector<std::pair<double, double>> samples; // pressure, control volume
+  samples.reserve(static_cast<size_t>(mesh.NumberOfPoints()));
+  std::vector<double> volume(mesh.NumberOfPoints(), 0);
+  for (int t = 0; t < mesh.NumberOfTetrahedra(); ++t)
+  {
+    const double quarter = mesh.TetrahedronVolume(t) / 4;
+    for (int k : mesh.Tetrahedra[t])
+    {
+      volume[k] += quarter;
+    }
+  }
+  double total = 0;
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    if (pressure[i] > pmin && pressure[i] < pmax && volume[i] > 0)
+    {
+      samples.emplace_back(pressure[i], volume[i]);
+      total += volume[i];
+    }
+  }
+  std::vector<double> levels;
+  if (samples.empty() || n < 1)
+  {
+    return levels;
+  }
+  std::sort(samples.begin(), samples.end());
+  double cumulative = 0;
+  int next = 1;
+  for (const auto& sample : samples)
+  {
+    cumulative += sample.second;
+    while (next <= n && cumulative >= total * next / (n + 1))
+    {
+      if (levels.empty() || sample.first > levels.back())
+      {
+        levels.push_back(sample.first);
+      }
+      ++next;
+    }
+  }
+  return levels;
+}
+
 int DefaultNumberOfLevels(const TetMesh& mesh)
 {
   const double volume = std::fabs(mesh.Volume());

@@ -11,6 +11,13 @@ namespace fc {
 // Throws fc::InputError when n < 2 or pmax <= pmin.
 std::vector<double> UniformPressureLevels(double pmin, double pmax, int n);
 
+// n levels in (pmin, pmax) with equal lumen volume between neighbours (the
+// mesh points' control volumes, by pressure): where the pressure falls
+// slowly, in wide vessels, they lie as close as where it falls fast. Fewer
+// when several would coincide; none for an empty range.
+std::vector<double> EqualVolumePressureLevels(const TetMesh& mesh, const std::vector<double>& pressure,
+  double pmin, double pmax, int n);
+
 // Default number of levels: about one level per half radius of centerline
 // length. Length and radius are estimated from the mesh alone:
 //   r = mean cap radius (fc::Boundary::Radius; when there are no caps,

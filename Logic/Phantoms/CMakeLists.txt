@@ -5,6 +5,7 @@ add_library(FlowCenterlinePhantoms STATIC
   TubePhantoms.cxx
   BranchingPhantoms.cxx
   PhantomModifiers.cxx
+  NamedPhantoms.cxx
 )
 target_include_directories(FlowCenterlinePhantoms PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

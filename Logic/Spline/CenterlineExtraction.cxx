@@ -8,6 +8,7 @@
 #include "TreeBuilding.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <limits>
 #include <cmath>
@@ -155,7 +156,38 @@ CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& lumen, const
 
   const int n = parameters.NumberOfLevels > 0 ? parameters.NumberOfLevels : DefaultNumberOfLevels(lumen);
   CenterlineTree& tree = details.Tree;
-  tree = TreeForLevels(mesh, pressure, UniformPressureLevels(pmin, pmax, n), highest, mean, parameters, progress, details.Isobars);
+  const std::vector<double> uniform = UniformPressureLevels(pmin, pmax, n);
+  if (parameters.Placement == LevelPlacement::Uniform)
+  {
+    tree = TreeForLevels(mesh, pressure, uniform, highest, mean, parameters, progress, details.Isobars);
+  }
+  else
+  {
+    // The measuring pass must reach every outlet. Levels even in pressure
+    // crowd into a stenosis and can leave the wide vessel beside it with gaps
+    // wider than R' (the CLI's 70 % stenosis phantom on its own caps): then
+    // levels even in lumen volume join them. Only then: on the noisy Y they
+    // would move the centerline from 2.2 to 3.0 % of R (measured).
+    try
+    {
+      tree = TreeForLevels(mesh, pressure, uniform, highest, mean, parameters, progress, details.Isobars);
+    }
+    catch (const ComputeError&)
+    {
+      const std::vector<double> byVolume = EqualVolumePressureLevels(lumen, pressure, pmin, pmax, n);
+      std::vector<double> merged, levels;
+      std::merge(uniform.begin(), uniform.end(), byVolume.begin(), byVolume.end(), std::back_inserter(merged));
+      const double gap = 1e-9 * (pmax - pmin);
+      for (double level : merged)
+      {
+        if (levels.empty() || level > levels.back() + gap)
+        {
+          levels.push_back(level);
+        }
+      }
+      tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress, details.Isobars);
+    }
+  }
   if (parameters.Placement == LevelPlacement::ArcLength)
   {
     progress.Report("Extracting isobars", 0.5, "arc-length levels");

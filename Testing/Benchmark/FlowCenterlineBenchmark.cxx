@@ -14,6 +14,7 @@
 #include "FlowFieldWriter.h"
 #include "FlowSolver.h"
 #include "LumenMesher.h"
+#include "NamedPhantoms.h"
 #include "SurfaceReader.h"
 #include "TubePhantoms.h"
 
@@ -136,6 +137,7 @@ void Measure(CaseFigures& figures, const std::string& name, Work&& work)
 struct Options {
   std::string Aorta = "";
   std::vector<double> PipeTetrahedra = { 1e4, 1e5, 1e6 };
+  std::vector<std::string> Phantoms = fc::PhantomNames();
   fc::FlowParameters Flow;
   fc::MeshParameters Mesh;
   bool Centerline = true;
@@ -297,6 +299,18 @@ int main(int argc, char** argv)
     {
       options.PipeTetrahedra = ParseList(argv[++i]);
     }
+    else if (arg == "--phantoms" && hasValue)
+    {
+      options.Phantoms.clear();
+      std::stringstream names(argv[++i]);
+      for (std::string name; std::getline(names, name, ',');)
+      {
+        if (!name.empty())
+        {
+          options.Phantoms.push_back(name);
+        }
+      }
+    }
     else if (arg == "--solver" && hasValue)
     {
       const std::string s = argv[++i];
@@ -332,11 +346,12 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::printf("usage: flowcenterline-benchmark [--aorta SURFACE | --no-aorta] [--pipes N1,N2,...]\n"
+      std::printf("usage: flowcenterline-benchmark [--aorta SURFACE | --no-aorta] [--pipes N1,N2,...] [--phantoms A,B,...]\n"
                   "  [--solver coupled|simple] [--reynolds RE] [--tolerance T] [--cells-across C] [--no-centerline] [--verbose] [--output-folder DIR | --no-write]\n"
                   "Prints wall time and peak memory (VmHWM, reset between stages) per stage for the VMTK aorta\n"
                   "and generated straight pipes (R = 1 mm) of about N tetrahedra (default 1e4,1e5,1e6),\n"
-                  "and the fitted exponent k of cost ~ N^k over the pipes.\n");
+                  "and the fitted exponent k of cost ~ N^k over the pipes; then the phantoms of `flowcenterline\n"
+                  "phantom` (default all: straight,torus,helix,stenosis,y,trifurcation; --phantoms \"\" for none).\n");
       return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;
     }
   }
@@ -365,9 +380,11 @@ int main(int argc, char** argv)
       std::printf("aorta skipped: %s not found\n", options.Aorta.c_str());
     }
 
-    // Straight pipes, R = 1 mm: the default mesh has ~7,900 tetrahedra per mm
-    // of length; below 2 mm the mesh is refined instead of the pipe shortened.
-    constexpr double TetrahedraPerMillimetre = 7900;
+    // Straight pipes, R = 1 mm: 8 cells across give ~4,450 tetrahedra per mm
+    // of length (pipe-1000k: 563,984 in 126.6 mm), growing with the cube of
+    // the cells across; below 2 mm the mesh is refined instead of the pipe
+    // shortened.
+    const double TetrahedraPerMillimetre = 4450 * std::pow(options.Mesh.CellsAcrossDiameter / 8.0, 3);
     std::vector<double> sizes, costs, peaks;
     for (double target : options.PipeTetrahedra)
     {
@@ -412,6 +429,17 @@ int main(int argc, char** argv)
       };
       std::printf("\npipes: TetGen + flow cpu time ~ N^%.2f, peak memory ~ N^%.2f (N = tetrahedra)\n", slope(costs),
         slope(peaks));
+    }
+
+    // The phantoms (issue 3's shapes), from their capped surfaces.
+    for (const std::string& name : options.Phantoms)
+    {
+      CaseFigures figures;
+      figures.Name = name;
+      fc::Phantom phantom;
+      Measure(figures, "generate", [&] { phantom = fc::MakeNamedPhantom(name); });
+      RunFromCapped(figures, phantom.Capped, options.Mesh, options);
+      Print(figures);
     }
   }
   catch (const std::exception& error)

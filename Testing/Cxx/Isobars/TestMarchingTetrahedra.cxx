@@ -4,6 +4,8 @@
 #include "IsobarPolyData.h"
 #include "MarchingTetrahedra.h"
 #include "TestingMacros.h"
+
+#include <algorithm>
 #include "Errors.h"
 #include "Isobars/SyntheticVesselMesh.h"
 
@@ -71,6 +73,25 @@ int TestMarchingTetrahedra(int, char*[])
   const double radius = 2, length = 20;
   fctest::SyntheticVessel tube = fctest::StraightTube(radius, length, 8, 40);
   const std::vector<double> tubeLevels = fc::UniformPressureLevels(-length, 0, 19);
+  // p = -z in a tube of constant section: levels even in volume are even in
+  // pressure too (within the mesh's layer spacing, 0.5).
+  const std::vector<double> byVolume = fc::EqualVolumePressureLevels(tube.Mesh, tube.Pressure, -length, 0, 19);
+  FC_CHECK(byVolume.size() == tubeLevels.size());
+  for (size_t m = 0; m < byVolume.size(); ++m)
+  {
+    FC_CHECK_NEAR(byVolume[m], tubeLevels[m], 0.5);
+  }
+  // Half the pressure drop in the first quarter of the length: half the
+  // levels even in pressure fall there, a quarter of those even in volume.
+  std::vector<double> bent = tube.Pressure;
+  for (double& p : bent)
+  {
+    p = p > -5 ? 2 * p : -10 + (p + 5) * 10.0 / 15.0;
+  }
+  const std::vector<double> bentLevels = fc::EqualVolumePressureLevels(tube.Mesh, bent, -length, 0, 19);
+  const long firstQuarter = std::count_if(bentLevels.begin(), bentLevels.end(), [](double p) { return p > -10; });
+  std::printf("levels even in volume: %zu, %ld of them in the first quarter\n", bentLevels.size(), firstQuarter);
+  FC_CHECK(firstQuarter >= 4 && firstQuarter <= 6);
   const fc::IsobarSet isobars = fc::ExtractIsobars(tube.Mesh, tube.Pressure, tubeLevels);
   FC_CHECK(isobars.Pieces.size() == tubeLevels.size());
   FC_CHECK(IsManifold(isobars));

@@ -8,7 +8,7 @@ target_compile_definitions(PipelineAccuracyReport PRIVATE
   FLOWCENTERLINE_SHARED_DATA_DIR="${FLOWCENTERLINE_SHARED_DATA_DIR}"
   FLOWCENTERLINE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Output")
 
-foreach(phantom helix stenosis bifurcation trifurcation noisy-helix noisy-bifurcation noisy-stenosis)
+foreach(phantom helix stenosis bifurcation trifurcation noisy-helix noisy-bifurcation noisy-stenosis stenosis-on-caps)
   set(name PipelinePhantomsTest_${phantom})
   if(phantom STREQUAL helix)
     flowcenterline_add_test(${name} SOURCES PipelinePhantomsTest.cxx LIBRARIES FlowCenterlinePipeline ARGS ${phantom})

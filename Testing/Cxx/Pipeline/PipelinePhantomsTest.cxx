@@ -2,8 +2,13 @@
 // pipeline (TetGen mesh, Stokes flow, isobars, tree, splines): helix, 70 %
 // stenosis, Y bifurcation, trifurcation with unequal radii. As many paths as
 // outlets, one branch node per split, every point inside the lumen, mean
-// error <= 1 % of R away from the junctions.
+// error <= 1 % of R away from the junctions. And a stenosis meshed on its
+// own caps, where levels even in pressure alone would not reach the outlet.
 #include "BranchingPhantoms.h"
+#include "CenterlineExtraction.h"
+#include "FlowSolver.h"
+#include "LumenMesher.h"
+#include "NamedPhantoms.h"
 #include "PhantomModifiers.h"
 #include "PipelineAccuracy.h"
 #include "TestingMacros.h"
@@ -74,6 +79,24 @@ int NoisyStenosis()
   return EXIT_SUCCESS;
 }
 
+// The command line's stenosis phantom (R 2 mm, 30 mm long) meshed on its own
+// flat caps: levels even in pressure crowd into the throat and leave the wide
+// part upstream with gaps wider than R', so the measuring pass adds levels
+// even in lumen volume and still reaches the outlet.
+int StenosisOnCaps()
+{
+  const fc::Phantom stenosis = fc::MakeNamedPhantom("stenosis");
+  fc::PipelineResult run;
+  run.Capped = stenosis.Capped;
+  fc::MeshParameters mesh;
+  mesh.CheckSelfIntersections = false;
+  run.Mesh = fc::MeshLumen(stenosis.Capped, mesh);
+  run.Flow = fc::SolveFlow(run.Mesh, fc::FlowParameters());
+  run.Centerline = fc::ExtractCenterline(run.Mesh, run.Flow.Pressure, fc::CenterlineParameters());
+  FC_CHECK(fctest::CheckBranchingResult("70 % stenosis on its caps", run, stenosis, 0, {}, 0, 0.01));
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -93,6 +116,7 @@ int main(int argc, char* argv[])
     run("noisy-helix", NoisyHelix);
     run("noisy-bifurcation", NoisyBifurcation);
     run("noisy-stenosis", NoisyStenosis);
+    run("stenosis-on-caps", StenosisOnCaps);
     return status;
   }
   catch (const std::exception& e)
