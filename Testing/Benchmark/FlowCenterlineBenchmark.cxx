@@ -21,6 +21,9 @@
 #include <vtkPolyData.h>
 
 #include <sys/resource.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <chrono>
 #include <cmath>
@@ -77,6 +80,15 @@ void ResetPeak()
 {
   std::ofstream clear("/proc/self/clear_refs");
   clear << "5";
+}
+
+// Gives the heap the previous case freed back to the system, so that a case's
+// memory figures do not include what an earlier, larger case left mapped.
+void ReleaseFreedMemory()
+{
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
 }
 
 struct StageFigure {
@@ -364,6 +376,7 @@ int main(int argc, char** argv)
   {
     if (!options.Aorta.empty() && std::ifstream(options.Aorta).good())
     {
+      ReleaseFreedMemory();
       CaseFigures figures;
       figures.Name = "aorta";
       vtkSmartPointer<vtkPolyData> surface;
@@ -395,6 +408,7 @@ int main(int argc, char** argv)
         meshParameters.CellsAcrossDiameter *= std::cbrt(length / 2);
         length = 2;
       }
+      ReleaseFreedMemory();
       CaseFigures figures;
       char name[64];
       std::snprintf(name, sizeof(name), "pipe-%.0fk", target / 1000);
@@ -434,6 +448,7 @@ int main(int argc, char** argv)
     // The phantoms (issue 3's shapes), from their capped surfaces.
     for (const std::string& name : options.Phantoms)
     {
+      ReleaseFreedMemory();
       CaseFigures figures;
       figures.Name = name;
       fc::Phantom phantom;
