@@ -70,6 +70,16 @@ VesselInput ResolveEndpoints(vtkSmartPointer<vtkPolyData> surface, const VesselI
 {
   VesselInput input;
   input.Surface = surface;
+  // Everything is read as millimetres; a vessel smaller than a millimetre
+  // overall is most likely a model saved in metres (VMTK's users meet that
+  // as a failure, vmtk#433). It still runs: lengths come out in the file's unit.
+  const double diagonal = surface ? surface->GetLength() : 0;
+  if (diagonal > 0 && diagonal < 1)
+  {
+    char text[200];
+    std::snprintf(text, sizeof(text), "the vessel spans only %.3g mm: if the file is in metres, lengths and radii below are in metres too, and flow figures assume millimetres", diagonal);
+    input.Notes.push_back(text);
+  }
   if (!options.Outlets.empty() && !options.Inlet)
   {
     throw InputError(what + ": outlets given without an inlet");

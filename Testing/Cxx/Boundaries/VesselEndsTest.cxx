@@ -13,6 +13,9 @@
 
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 
 #include <fstream>
 
@@ -107,7 +110,23 @@ int main()
   FC_CHECK_THROWS(fc::ResolveEndpoints(y.ClosedSurface, none, "closed phantom"), fc::InputError); // nothing to go on
   fc::VesselInputOptions automatic;
   automatic.AutoEndpoints = true;
-  FC_CHECK(fc::ResolveEndpoints(y.ClosedSurface, automatic, "closed phantom").Endpoints.size() == 3);
+  const fc::VesselInput automaticY = fc::ResolveEndpoints(y.ClosedSurface, automatic, "closed phantom");
+  FC_CHECK(automaticY.Endpoints.size() == 3);
+  // The same Y in metres: it runs, with a note that the file may be in metres.
+  vtkNew<vtkTransform> toMetres;
+  toMetres->Scale(0.001, 0.001, 0.001);
+  vtkNew<vtkTransformPolyDataFilter> scale;
+  scale->SetInputData(y.ClosedSurface);
+  scale->SetTransform(toMetres);
+  scale->Update();
+  const fc::VesselInput inMetres = fc::ResolveEndpoints(scale->GetOutput(), automatic, "Y in metres");
+  FC_CHECK(inMetres.Endpoints.size() == 3 && !inMetres.Notes.empty());
+  std::printf("note: %s\n", inMetres.Notes.front().c_str());
+  FC_CHECK(inMetres.Notes.front().find("metres") != std::string::npos);
+  for (const std::string& note : automaticY.Notes)
+  {
+    FC_CHECK(note.find("metres") == std::string::npos);
+  }
   fc::VesselInputOptions outletsOnly;
   outletsOnly.Outlets = { y.Endpoints[1] };
   FC_CHECK_THROWS(fc::ResolveEndpoints(y.ClosedSurface, outletsOnly, "closed phantom"), fc::InputError);
