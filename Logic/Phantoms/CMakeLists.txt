@@ -6,6 +6,7 @@ add_library(FlowCenterlinePhantoms STATIC
   BranchingPhantoms.cxx
   PhantomModifiers.cxx
   NamedPhantoms.cxx
+  LabelmapPhantoms.cxx
 )
 target_include_directories(FlowCenterlinePhantoms PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

@@ -2,5 +2,5 @@
 # timings do not belong in CTest).
 if(TARGET FlowCenterlinePipeline)
   add_executable(flowcenterline-benchmark FlowCenterlineBenchmark.cxx)
-  target_link_libraries(flowcenterline-benchmark PRIVATE FlowCenterlinePipeline)
+  target_link_libraries(flowcenterline-benchmark PRIVATE FlowCenterlinePipeline VTK::FiltersModeling)
 endif()

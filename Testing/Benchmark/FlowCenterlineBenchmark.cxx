@@ -13,11 +13,17 @@
 #include "Errors.h"
 #include "FlowFieldWriter.h"
 #include "FlowSolver.h"
+#include "FlowCenterlinePipeline.h"
+#include "LabelmapPhantoms.h"
+#include "LabelmapSurface.h"
 #include "LumenMesher.h"
 #include "NamedPhantoms.h"
 #include "SurfaceReader.h"
+#include "VesselInput.h"
 #include "TubePhantoms.h"
 
+#include <vtkLoopSubdivisionFilter.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <sys/resource.h>
@@ -150,6 +156,8 @@ struct Options {
   std::string Aorta = "";
   std::vector<double> PipeTetrahedra = { 1e4, 1e5, 1e6 };
   std::vector<std::string> Phantoms = fc::PhantomNames();
+  std::vector<double> AortaSubdivisions = { 1, 2 };
+  bool TreeLabelmap = true;
   fc::FlowParameters Flow;
   fc::MeshParameters Mesh;
   bool Centerline = true;
@@ -184,8 +192,11 @@ void Print(const CaseFigures& figures)
     std::printf("  flow = assembly %.3f s + factorisation %.3f s + iterations %.3f s (wall)\n", figures.FlowSplit[0],
       figures.FlowSplit[1], figures.FlowSplit[2]);
   }
-  std::printf("  boundary cut + TetGen + flow (the `flow` command less read/write): %.3f s wall, %.3f s cpu\n",
-    figures.FlowSeconds(), figures.FlowSeconds(true));
+  if (figures.FlowSeconds() > 0)
+  {
+    std::printf("  boundary cut + TetGen + flow (the `flow` command less read/write): %.3f s wall, %.3f s cpu\n",
+      figures.FlowSeconds(), figures.FlowSeconds(true));
+  }
   if (figures.Tetrahedra > 0)
   {
     std::printf("  peak %.1f MB = %.0f bytes per tetrahedron\n", figures.Peak() / 1048576.0,
@@ -289,6 +300,37 @@ std::vector<double> ParseList(const std::string& text)
 
 } // namespace
 
+// The surface points at the aorta's three ends, inlet first.
+std::vector<Eigen::Vector3d> AortaEndpoints()
+{
+  return { { 221.48, 181.08, 22.50 }, { 235.55, 98.44, 30.27 }, { 209.18, 100.82, 33.00 } };
+}
+
+// The whole job as `flowcenterline extract` runs it (fc::FlowCenterlinePipeline,
+// its coarsening of fine surfaces included) on a surface ready for it.
+void RunWholePipeline(CaseFigures& figures, vtkPolyData* surface, const std::vector<Eigen::Vector3d>& endpoints,
+  const Options& options)
+{
+  fc::PipelineParameters parameters;
+  parameters.Endpoints = endpoints;
+  parameters.Mesh = options.Mesh;
+  parameters.Flow = options.Flow;
+  fc::FlowCenterlinePipeline pipeline;
+  fc::PipelineResult result;
+  Measure(figures, "pipeline", [&] { result = pipeline.Run(surface, parameters); });
+  figures.Tetrahedra = result.Mesh.NumberOfTetrahedra();
+  figures.Points = result.Mesh.NumberOfPoints();
+  figures.LinearIterations = result.Flow.LinearIterations;
+  Print(figures);
+  std::printf("  pipeline stages, wall s:");
+  for (const auto& [stage, seconds] : result.StageSeconds)
+  {
+    std::printf(" %s %.3f", stage.c_str(), seconds);
+  }
+  std::printf("\n  input %lld triangles, meshed surface %lld; %zu branches\n", (long long)surface->GetNumberOfPolys(),
+    (long long)result.Capped.Surface->GetNumberOfPolys(), result.Centerline.Branches.size());
+}
+
 int main(int argc, char** argv)
 {
   Options options;
@@ -310,6 +352,14 @@ int main(int argc, char** argv)
     else if (arg == "--pipes" && hasValue)
     {
       options.PipeTetrahedra = ParseList(argv[++i]);
+    }
+    else if (arg == "--fine-aorta" && hasValue)
+    {
+      options.AortaSubdivisions = ParseList(argv[++i]);
+    }
+    else if (arg == "--no-tree")
+    {
+      options.TreeLabelmap = false;
     }
     else if (arg == "--phantoms" && hasValue)
     {
@@ -363,7 +413,9 @@ int main(int argc, char** argv)
                   "Prints wall time and peak memory (VmHWM, reset between stages) per stage for the VMTK aorta\n"
                   "and generated straight pipes (R = 1 mm) of about N tetrahedra (default 1e4,1e5,1e6),\n"
                   "and the fitted exponent k of cost ~ N^k over the pipes; then the phantoms of `flowcenterline\n"
-                  "phantom` (default all: straight,torus,helix,stenosis,y,trifurcation; --phantoms \"\" for none).\n");
+                  "phantom` (default all: straight,torus,helix,stenosis,y,trifurcation; --phantoms \"\" for none);\n"
+                  "then the whole pipeline on the aorta Loop-subdivided N times (--fine-aorta, default 1,2; \"\" for\n"
+                  "none) and on a labelmap of a branching tree with its ends found automatically (--no-tree).\n");
       return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;
     }
   }
@@ -381,10 +433,8 @@ int main(int argc, char** argv)
       figures.Name = "aorta";
       vtkSmartPointer<vtkPolyData> surface;
       Measure(figures, "read", [&] { surface = fc::ReadSurface(options.Aorta); });
-      const std::vector<Eigen::Vector3d> endpoints = { { 221.48, 181.08, 22.50 }, { 235.55, 98.44, 30.27 },
-        { 209.18, 100.82, 33.00 } };
       fc::CappedSurface capped;
-      Measure(figures, "boundary cut", [&] { capped = fc::CutAndCapBoundaries(surface, endpoints); });
+      Measure(figures, "boundary cut", [&] { capped = fc::CutAndCapBoundaries(surface, AortaEndpoints()); });
       RunFromCapped(figures, capped, options.Mesh, options);
       Print(figures);
     }
@@ -455,6 +505,44 @@ int main(int argc, char** argv)
       Measure(figures, "generate", [&] { phantom = fc::MakeNamedPhantom(name); });
       RunFromCapped(figures, phantom.Capped, options.Mesh, options);
       Print(figures);
+    }
+
+    // A surface much finer than the mesh needs: the aorta subdivided.
+    for (double subdivisions : options.AortaSubdivisions)
+    {
+      if (options.Aorta.empty() || !std::ifstream(options.Aorta))
+      {
+        break;
+      }
+      ReleaseFreedMemory();
+      CaseFigures figures;
+      figures.Name = "aorta, " + std::to_string(static_cast<int>(subdivisions)) + " Loop subdivision(s)";
+      vtkSmartPointer<vtkPolyData> fine;
+      Measure(figures, "read+subdivide", [&] {
+        vtkNew<vtkLoopSubdivisionFilter> subdivide;
+        subdivide->SetInputData(fc::ReadSurface(options.Aorta));
+        subdivide->SetNumberOfSubdivisions(static_cast<int>(subdivisions));
+        subdivide->Update();
+        fine = fc::PrepareSurface(subdivide->GetOutput(), "subdivided aorta");
+      });
+      RunWholePipeline(figures, fine, AortaEndpoints(), options);
+    }
+
+    // A segmentation of a branching tree, ends found automatically.
+    if (options.TreeLabelmap)
+    {
+      ReleaseFreedMemory();
+      CaseFigures figures;
+      figures.Name = "tree labelmap (fc::MakeTreeLabelmap)";
+      fc::VesselInput input;
+      Measure(figures, "labelmap surface", [&] {
+        const fc::BinaryLabelmap labelmap = fc::LabelmapFromImageData(fc::MakeTreeLabelmap(), "tree labelmap");
+        const fc::LabelmapSurface extracted = fc::ExtractLabelmapSurface(labelmap, fc::LabelmapSurfaceParameters());
+        fc::VesselInputOptions automatic;
+        automatic.AutoEndpoints = true;
+        input = fc::ResolveEndpoints(fc::PrepareSurface(extracted.Surface, "tree labelmap surface"), automatic, "tree labelmap");
+      });
+      RunWholePipeline(figures, input.Surface, input.Endpoints, options);
     }
   }
   catch (const std::exception& error)

@@ -4,6 +4,7 @@
 // tree whose first decimation breaks the topology still gets a closed
 // manifold surface.
 #include "Errors.h"
+#include "LabelmapPhantoms.h"
 #include "LabelmapSurface.h"
 #include "PhantomModifiers.h"
 #include "SurfaceCheck.h"
@@ -16,57 +17,6 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
-
-namespace {
-
-// Capsules (segment, radius) in voxels, unioned into a 160 x 160 x 240 mask:
-// a trunk with five side branches, 1 to 4 voxels apart where they leave it.
-// DecimatePro at the default target leaves one edge shared by four triangles
-// where the oblique branch leaves the trunk (measured).
-vtkSmartPointer<vtkImageData> MakeTreeMask()
-{
-  struct Capsule {
-    Eigen::Vector3d A, B;
-    double Radius;
-  };
-  const double voxel = 0.3; // the geometry in millimetres, the mask in voxels of 0.3 mm
-  const Eigen::Vector3d origin(-24, -24, 0);
-  const std::vector<Capsule> capsules = { { { 0, 0, 3 }, { 0, 0, 60 }, 4.0 }, { { 0, 0, 20 }, { 18, 0, 20 }, 1.0 },
-    { { 0, 0, 35 }, { -12, 10, 50 }, 2.0 }, { { 0, 0, 45 }, { 5, -18, 55 }, 0.9 }, { { 0, 0, 60 }, { 10, 0, 68 }, 3.0 },
-    { { 0, 0, 60 }, { -10, 0, 68 }, 2.5 } };
-  const int dims[3] = { 160, 160, 240 };
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(dims[0], dims[1], dims[2]);
-  vtkNew<vtkUnsignedCharArray> values;
-  values->SetNumberOfValues(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
-  values->FillValue(0);
-  for (const Capsule& c : capsules)
-  {
-    const Eigen::Vector3d ab = c.B - c.A;
-    // The voxels of the capsule's bounding box only.
-    int low[3], high[3];
-    for (int d = 0; d < 3; ++d)
-    {
-      low[d] = std::max(0, static_cast<int>(std::floor((std::min(c.A[d], c.B[d]) - c.Radius - origin[d]) / voxel)));
-      high[d] = std::min(dims[d] - 1, static_cast<int>(std::ceil((std::max(c.A[d], c.B[d]) + c.Radius - origin[d]) / voxel)));
-    }
-    for (int k = low[2]; k <= high[2]; ++k)
-      for (int j = low[1]; j <= high[1]; ++j)
-        for (int i = low[0]; i <= high[0]; ++i)
-        {
-          const Eigen::Vector3d p = origin + voxel * Eigen::Vector3d(i, j, k) - c.A;
-          const double t = std::min(1.0, std::max(0.0, p.dot(ab) / ab.squaredNorm()));
-          if ((p - t * ab).squaredNorm() <= c.Radius * c.Radius)
-          {
-            values->SetValue((static_cast<vtkIdType>(k) * dims[1] + j) * dims[0] + i, 1);
-          }
-        }
-  }
-  image->GetPointData()->SetScalars(values);
-  return image;
-}
-
-} // namespace
 
 int main()
 {
@@ -139,8 +89,10 @@ int main()
   FC_CHECK_THROWS(fc::LabelmapFromImageData(image, "empty"), fc::InputError); // empty
 
   // The tree: decimated (to fewer triangles than the flying-edges surface),
-  // and closed, manifold and in one piece.
-  const fc::BinaryLabelmap tree = fc::LabelmapFromImageData(MakeTreeMask(), "tree");
+  // and closed, manifold and in one piece. DecimatePro at the default target
+  // leaves one edge shared by four triangles where the oblique branch leaves
+  // the trunk (measured).
+  const fc::BinaryLabelmap tree = fc::LabelmapFromImageData(fc::MakeTreeLabelmap(), "tree");
   const fc::LabelmapSurface treeRaw = fc::ExtractLabelmapSurface(tree, raw);
   const fc::LabelmapSurface treeSurface = fc::ExtractLabelmapSurface(tree, fc::LabelmapSurfaceParameters());
   const fc::SurfaceDefects defects = fc::AnalyseSurface(treeSurface.Surface);
