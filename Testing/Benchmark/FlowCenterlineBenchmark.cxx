@@ -361,6 +361,10 @@ int main(int argc, char** argv)
     {
       options.TreeLabelmap = false;
     }
+    else if (arg == "--keep-fine-surface")
+    {
+      options.Mesh.CoarsenFineSurface = false;
+    }
     else if (arg == "--phantoms" && hasValue)
     {
       options.Phantoms.clear();
@@ -415,7 +419,8 @@ int main(int argc, char** argv)
                   "and the fitted exponent k of cost ~ N^k over the pipes; then the phantoms of `flowcenterline\n"
                   "phantom` (default all: straight,torus,helix,stenosis,y,trifurcation; --phantoms \"\" for none);\n"
                   "then the whole pipeline on the aorta Loop-subdivided N times (--fine-aorta, default 1,2; \"\" for\n"
-                  "none) and on a labelmap of a branching tree with its ends found automatically (--no-tree).\n");
+                  "none; --keep-fine-surface meshes it as given) and on a labelmap of a branching tree with its\n"
+                  "ends found automatically (--no-tree).\n");
       return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;
     }
   }

@@ -2,7 +2,7 @@
 # PipelineAccuracyReport is a command (no test): it prints the figures of each
 # knob (aorta vs VMTK, the paper's Tables 1-2).
 add_executable(PipelineAccuracyReport PipelineAccuracyReport.cxx)
-target_link_libraries(PipelineAccuracyReport PRIVATE FlowCenterlinePipeline)
+target_link_libraries(PipelineAccuracyReport PRIVATE FlowCenterlinePipeline VTK::FiltersModeling)
 target_include_directories(PipelineAccuracyReport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(PipelineAccuracyReport PRIVATE
   FLOWCENTERLINE_SHARED_DATA_DIR="${FLOWCENTERLINE_SHARED_DATA_DIR}"

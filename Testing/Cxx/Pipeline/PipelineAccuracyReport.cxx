@@ -2,7 +2,10 @@
 // paper's Tables 1-2: not a test (it asserts nothing), a command to measure
 // the effect of each knob. One flow solve per geometry, then one centerline
 // extraction per variant.
-//   PipelineAccuracyReport aorta [dump]   VMTK reference vs our paths
+//   PipelineAccuracyReport aorta [dump] [subdivide=N] [keep-fine-surface] [variant label...]
+//                                         VMTK reference vs our paths; the surface
+//                                         Loop-subdivided N times first, meshed as
+//                                         given or coarsened (the default)
 //   PipelineAccuracyReport tables         paper's Tables 1-2 through the pipeline
 #include "CenterlineExtraction.h"
 #include "Errors.h"
@@ -12,6 +15,10 @@
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 
+#include <vtkLoopSubdivisionFilter.h>
+#include <vtkNew.h>
+
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 
@@ -87,7 +94,7 @@ void ReportAortaVariant(const fc::PipelineResult& run, const fctest::ReferenceCe
   }
 }
 
-int Aorta(bool dump, const std::vector<std::string>& only)
+int Aorta(bool dump, const std::vector<std::string>& only, int subdivisions, bool keepFineSurface)
 {
   const std::string surfacePath = fctest::SharedDataFile("vmtk/aorta-surface.vtp");
   const std::string referencePath = fctest::SharedDataFile("vmtk/aorta-centerline.vtp");
@@ -96,8 +103,20 @@ int Aorta(bool dump, const std::vector<std::string>& only)
   const fctest::ReferenceCenterline reference = fctest::ReadReferenceCenterline(referencePath);
   fc::PipelineParameters parameters;
   parameters.Endpoints = { { 221.48, 181.08, 22.50 }, { 235.55, 98.44, 30.27 }, { 209.18, 100.82, 33.00 } };
+  parameters.Mesh.CoarsenFineSurface = !keepFineSurface;
+  vtkSmartPointer<vtkPolyData> surface = fc::ReadSurface(surfacePath);
+  if (subdivisions > 0)
+  {
+    vtkNew<vtkLoopSubdivisionFilter> subdivide;
+    subdivide->SetInputData(surface);
+    subdivide->SetNumberOfSubdivisions(subdivisions);
+    subdivide->Update();
+    surface = fc::PrepareSurface(subdivide->GetOutput(), "subdivided aorta");
+    std::printf("aorta Loop-subdivided %d times: %lld triangles%s\n", subdivisions,
+      (long long)surface->GetNumberOfPolys(), keepFineSurface ? ", meshed as given" : "");
+  }
   fc::FlowCenterlinePipeline pipeline;
-  const fc::PipelineResult run = pipeline.RunFlow(fc::ReadSurface(surfacePath), parameters);
+  const fc::PipelineResult run = pipeline.RunFlow(surface, parameters);
   std::printf("aorta: %d tets; reference mean radius %.3f mm (5 %% = %.3f mm)\n", run.Mesh.NumberOfTetrahedra(),
     reference.MeanRadius, 0.05 * reference.MeanRadius);
   std::vector<Variant> variants = {
@@ -165,16 +184,19 @@ int main(int argc, char* argv[])
   try
   {
     const std::string mode = argc > 1 ? argv[1] : "aorta";
-    bool dump = false;
+    bool dump = false, keepFineSurface = false;
+    int subdivisions = 0;
     std::vector<std::string> only;
     for (int i = 2; i < argc; ++i)
     {
       if (!std::strcmp(argv[i], "dump")) dump = true;
+      else if (!std::strcmp(argv[i], "keep-fine-surface")) keepFineSurface = true;
+      else if (!std::strncmp(argv[i], "subdivide=", 10)) subdivisions = std::atoi(argv[i] + 10);
       else only.push_back(argv[i]);
     }
-    if (mode == "aorta") return Aorta(dump, only);
+    if (mode == "aorta") return Aorta(dump, only, subdivisions, keepFineSurface);
     if (mode == "torus") return TorusNodes(only.empty() ? 0 : std::stoi(only[0]));
-    std::fprintf(stderr, "usage: %s aorta [dump] [variant label...] | tables\n", argv[0]);
+    std::fprintf(stderr, "usage: %s aorta [dump] [subdivide=N] [keep-fine-surface] [variant label...] | tables\n", argv[0]);
     return EXIT_FAILURE;
   }
   catch (const std::exception& e)
