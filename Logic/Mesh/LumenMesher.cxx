@@ -195,11 +195,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
   std::vector<double> wallSize(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
-    wallSize[v] = 2 * localRadius[v] / parameters.CellsAcrossDiameter;
-    if (parameters.MaxEdgeLength > 0)
-    {
-      wallSize[v] = std::min(wallSize[v], parameters.MaxEdgeLength);
-    }
+    wallSize[v] = WallEdgeLength(localRadius[v], parameters);
   }
   progress.Check();
 

@@ -35,6 +35,14 @@ struct MeshParameters {
   bool CheckSelfIntersections = true;
 };
 
+// The edge length asked for at the wall where the local vessel radius is
+// localRadius: the diameter over CellsAcrossDiameter, at most MaxEdgeLength.
+inline double WallEdgeLength(double localRadius, const MeshParameters& parameters)
+{
+  const double size = 2 * localRadius / parameters.CellsAcrossDiameter;
+  return parameters.MaxEdgeLength > 0 ? std::min(size, parameters.MaxEdgeLength) : size;
+}
+
 // For a requested size coarser than MinimumCellsAcrossDiameter (the panel's
 // and Slicer's "cells across" field): keep the surface as given whenever it
 // already resolves the requested size.

@@ -1,6 +1,6 @@
 #include "SurfaceCoarsening.h"
-#include "LocalRadius.h"
 #include "Boundary.h"
+#include "LocalRadius.h"
 #include "CappedSurface.h"
 #include "SelfIntersections.h"
 #include "SurfaceCheck.h"
@@ -8,13 +8,13 @@
 #include <vtkCellData.h>
 #include <vtkGenericCell.h>
 #include <vtkQuadricDecimation.h>
-#include <vtkStaticCellLocator.h>
 #include <vtkNew.h>
+#include <vtkStaticCellLocator.h>
 
 #include <Eigen/Geometry>
 #include <array>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 namespace fc {
 
@@ -127,17 +127,14 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
   std::vector<double> wallSize(localRadius.size());
   for (size_t v = 0; v < localRadius.size(); ++v)
   {
-    wallSize[v] = 2 * localRadius[v] / parameters.CellsAcrossDiameter;
-    if (parameters.MaxEdgeLength > 0)
-    {
-      wallSize[v] = std::min(wallSize[v], parameters.MaxEdgeLength);
-    }
+    wallSize[v] = WallEdgeLength(localRadius[v], parameters);
   }
   const double needed = NeededWallTriangles(cappedSurface, boundaryIds, wallSize);
   // The kept surface may have edges up to twice the wall size (MeshLumen's
   // rule); 3.5 x the needed count of equilateral triangles stays well within
-  // it (the aorta subdivided 16-fold: 4.1-4.4 % of R from VMTK's centerline,
-  // 2.5 x: 5.0-5.2 %, measured). Worth it when it at least halves the surface.
+  // it (the aorta subdivided to 207k triangles: 4.4 % of R from VMTK's
+  // centerline, `PipelineAccuracyReport aorta subdivide=2`; 2.5 x: 5.0-5.2 %).
+  // Worth it when it at least halves the surface.
   const double margins[] = { 3.5, 5.0 };
   if (!(needed > 0) || !(2 * margins[0] * needed < wallTriangles))
   {
