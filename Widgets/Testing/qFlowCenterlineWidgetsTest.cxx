@@ -354,8 +354,11 @@ void qFlowCenterlineWidgetsTest::applyProducesTwoPathsAndKeepsTheEventLoopAlive(
   QSignalSpy finished(this->Panel, &qFlowCenterlinePanelWidget::runFinished);
 
   // The GUI thread must keep serving events from the click on Apply until
-  // the result is shown (its deferred render included): a 10 ms timer's ticks
-  // may never be 100 ms apart.
+  // the result is shown (its deferred render included): between two ticks of
+  // a 10 ms timer it may never work for 100 ms. Its own CPU time counts, not
+  // the wall time between ticks: on a loaded machine the scheduler alone can
+  // hold a thread off that long (a 99 ms gap with 26.6 ms of GUI work, two
+  // test runs and a sanitizer build sharing the 2 cores; measured).
   auto* application = static_cast<EventTimingApplication*>(QCoreApplication::instance());
   struct Tick {
     qint64 Ms;
@@ -394,10 +397,12 @@ void qFlowCenterlineWidgetsTest::applyProducesTwoPathsAndKeepsTheEventLoopAlive(
   application->Clock = nullptr;
 
   qint64 maxGap = 0, maxGapAt = 0;
+  double maxGapWork = 0;
   int longGaps = 0;
   for (size_t i = 1; i < ticks.size(); ++i)
   {
     const qint64 gap = ticks[i].Ms - ticks[i - 1].Ms;
+    maxGapWork = std::max(maxGapWork, ticks[i].CpuMs - ticks[i - 1].CpuMs);
     if (gap > maxGap)
     {
       maxGap = gap;
@@ -422,11 +427,12 @@ void qFlowCenterlineWidgetsTest::applyProducesTwoPathsAndKeepsTheEventLoopAlive(
     }
   }
   qInfo("run %lld ms (result shown), %d timer ticks, largest gap between ticks %lld ms (ending at %lld ms), "
-        "%d gaps > 50 ms, %d progress signals",
-    runMs, static_cast<int>(ticks.size()), maxGap, maxGapAt, longGaps, progressSignals);
+        "most GUI work between ticks %.1f ms, %d gaps > 50 ms, %d progress signals",
+    runMs, static_cast<int>(ticks.size()), maxGap, maxGapAt, maxGapWork, longGaps, progressSignals);
   QVERIFY2(ok, qPrintable(this->Panel->errorText()));
   QVERIFY(ticks.size() > 20);
-  QVERIFY2(maxGap < 100, qPrintable(QStringLiteral("the event loop stalled for %1 ms").arg(maxGap)));
+  QVERIFY2(maxGapWork < 100,
+    qPrintable(QStringLiteral("the GUI thread worked %1 ms without serving its event loop").arg(maxGapWork)));
   QVERIFY(progressSignals > 5);
 
   QVERIFY(this->Panel->hasResult());
