@@ -271,18 +271,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       // intersecting PLC, so look for intersections first (our grid search
       // takes ~20 ms on the aorta; TetGen's own -d check ~0.4 s, so it runs
       // only to confirm what the grid search finds).
-      std::vector<Eigen::Vector3d> points(numberOfPoints);
-      for (vtkIdType v = 0; v < numberOfPoints; ++v)
-      {
-        surface->GetPoint(v, points[v].data());
-      }
-      std::vector<std::array<int, 3>> triangles(numberOfCells);
-      for (vtkIdType c = 0; c < numberOfCells; ++c)
-      {
-        surface->GetCellPoints(c, npts, pts);
-        triangles[c] = {static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2])};
-      }
-      const std::vector<TriangleIntersection> intersections = FindSelfIntersections(points, triangles, 1000, progress);
+      const std::vector<TriangleIntersection> intersections = FindSelfIntersections(surface, 1000, progress);
       // The grid test works in floating point with tolerances: triangles that
       // only touch (a flat cap meeting a wall that bends at the rim) can read
       // as crossing. TetGen's exact -d check decides those few cases.

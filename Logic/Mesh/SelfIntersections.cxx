@@ -382,4 +382,22 @@ std::vector<TriangleIntersection> FindSelfIntersections(const std::vector<Eigen:
   return found;
 }
 
+std::vector<TriangleIntersection> FindSelfIntersections(vtkPolyData* surface, size_t maxPairs, const Progress& progress)
+{
+  std::vector<Eigen::Vector3d> points(surface->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    surface->GetPoint(p, points[p].data());
+  }
+  std::vector<std::array<int, 3>> triangles(surface->GetNumberOfCells());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    triangles[c] = { static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]) };
+  }
+  return FindSelfIntersections(points, triangles, maxPairs, progress);
+}
+
 } // namespace fc

@@ -5,6 +5,8 @@
 // exact-topology triangle-triangle test is much cheaper.
 #include "Progress.h"
 
+#include <vtkPolyData.h>
+
 #include <Eigen/Core>
 #include <array>
 #include <vector>
@@ -24,5 +26,10 @@ struct TriangleIntersection {
 // are not reported. Stops after maxPairs pairs.
 std::vector<TriangleIntersection> FindSelfIntersections(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 3>>& triangles, size_t maxPairs = 1000, const Progress& progress = Progress());
+
+// The same for the triangles of a surface (cells of three points; triangle
+// indices are cell ids).
+std::vector<TriangleIntersection> FindSelfIntersections(vtkPolyData* surface, size_t maxPairs = 1000,
+  const Progress& progress = Progress());
 
 } // namespace fc

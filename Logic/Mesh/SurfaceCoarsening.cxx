@@ -12,7 +12,6 @@
 #include <vtkStaticCellLocator.h>
 
 #include <Eigen/Geometry>
-#include <array>
 #include <algorithm>
 #include <cmath>
 
@@ -56,20 +55,7 @@ bool KeepsTopology(vtkPolyData* surface, const SurfaceDefects& original, size_t 
   {
     return false;
   }
-  std::vector<Eigen::Vector3d> points(surface->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-  {
-    surface->GetPoint(p, points[p].data());
-  }
-  std::vector<std::array<int, 3>> triangles(surface->GetNumberOfCells());
-  vtkIdType npts;
-  const vtkIdType* pts;
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-  {
-    surface->GetCellPoints(c, npts, pts);
-    triangles[c] = { static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]) };
-  }
-  return FindSelfIntersections(points, triangles, 1).empty();
+  return FindSelfIntersections(surface, 1).empty();
 }
 
 vtkSmartPointer<vtkStaticCellLocator> Locator(vtkPolyData* surface)
