@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 #include <sys/stat.h>
 
@@ -69,6 +70,21 @@ std::string ErrorMessage(const Call& call)
     return error.what();
   }
   return std::string();
+}
+// A test's main: test() runs, and an exception it lets out fails the test
+// with its message instead of ending the process unexplained.
+template <class Test>
+int RunReportingExceptions(const Test& test)
+{
+  try
+  {
+    return test();
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
+    return EXIT_FAILURE;
+  }
 }
 inline bool Contains(const std::string& text, const std::string& part)
 {

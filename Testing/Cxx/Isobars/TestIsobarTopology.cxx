@@ -49,13 +49,5 @@ int TestIsobarTopology()
 
 int main()
 {
-  try
-  {
-    return TestIsobarTopology();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestIsobarTopology);
 }

@@ -157,13 +157,7 @@ int TestMarchingTetrahedra(int, char*[])
 
 int main(int argc, char* argv[])
 {
-  try
-  {
+  return fctest::RunReportingExceptions([&] {
     return TestMarchingTetrahedra(argc, argv);
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  });
 }

@@ -88,13 +88,5 @@ int TestTetFaces()
 
 int main()
 {
-  try
-  {
-    return TestTetFaces();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestTetFaces);
 }

@@ -70,13 +70,5 @@ int TestTetrahedronQuality()
 
 int main()
 {
-  try
-  {
-    return TestTetrahedronQuality();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestTetrahedronQuality);
 }

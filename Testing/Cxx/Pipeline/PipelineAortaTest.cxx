@@ -59,13 +59,5 @@ int TestPipelineAorta()
 
 int main()
 {
-  try
-  {
-    return TestPipelineAorta();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestPipelineAorta);
 }

@@ -102,8 +102,7 @@ int StenosisOnCaps()
 int main(int argc, char* argv[])
 {
   const char* which = argc > 1 ? argv[1] : "all";
-  try
-  {
+  return fctest::RunReportingExceptions([&] {
     int status = EXIT_SUCCESS;
     auto run = [&](const char* name, int (*test)()) {
       if (std::strcmp(which, "all") && std::strcmp(which, name)) return;
@@ -118,10 +117,5 @@ int main(int argc, char* argv[])
     run("noisy-stenosis", NoisyStenosis);
     run("stenosis-on-caps", StenosisOnCaps);
     return status;
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  });
 }

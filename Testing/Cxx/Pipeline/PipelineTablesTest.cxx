@@ -72,15 +72,9 @@ bool Table(const char* name, const fc::Phantom& phantom, const std::vector<int>&
 
 int main()
 {
-  try
-  {
+  return fctest::RunReportingExceptions([&] {
     FC_CHECK(Table("straight tube R 1, length 10", fc::MakeStraightTube(1.0, 10.0, 24), { 10, 20, 30, 40 }));
     FC_CHECK(Table("half torus R 1, bend radius 4", fc::MakeTorusTube(1.0, 4.0, M_PI, 24), { 15, 30, 60, 80 }));
     return EXIT_SUCCESS;
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  });
 }

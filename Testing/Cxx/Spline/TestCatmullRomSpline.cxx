@@ -137,13 +137,5 @@ int TestCatmullRomSpline()
 
 int main()
 {
-  try
-  {
-    return TestCatmullRomSpline();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestCatmullRomSpline);
 }

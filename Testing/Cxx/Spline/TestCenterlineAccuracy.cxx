@@ -102,13 +102,5 @@ int TestCenterlineAccuracy()
 
 int main()
 {
-  try
-  {
-    return TestCenterlineAccuracy();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestCenterlineAccuracy);
 }

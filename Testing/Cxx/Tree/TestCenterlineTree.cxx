@@ -162,13 +162,5 @@ int TestCenterlineTree()
 
 int main()
 {
-  try
-  {
-    return TestCenterlineTree();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestCenterlineTree);
 }

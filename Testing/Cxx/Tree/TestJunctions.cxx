@@ -120,13 +120,5 @@ int TestJunctions()
 
 int main()
 {
-  try
-  {
-    return TestJunctions();
-  }
-  catch (const std::exception& e)
-  {
-    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  return fctest::RunReportingExceptions(TestJunctions);
 }
