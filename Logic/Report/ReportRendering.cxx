@@ -302,6 +302,10 @@ void RenderRadiusPlot(const PathProfile& path, const StenosisMeasurement& stenos
   }
 
   vtkNew<vtkContextView> view;
+  // The view comes with an interactor, whose first render initialises it on
+  // the X display: under xvfb with several runs at once that crashed in
+  // XSync (2 of 16 concurrent reports, measured). Off screen, none is needed.
+  view->GetRenderWindow()->SetInteractor(nullptr);
   view->GetRenderer()->SetBackground(1, 1, 1);
   view->GetRenderWindow()->SetOffScreenRendering(1);
   view->GetRenderWindow()->SetMultiSamples(0);

@@ -114,12 +114,14 @@ report)
     exit 77
   fi
   # xvfb-run -a can pick a display another xvfb-run starting at the same
-  # moment takes ("Xvfb failed to start"): try again on that error only.
+  # moment takes: then either its Xvfb fails to start or the X connection
+  # breaks under the renderer ("bad X server connection", VTK's message).
+  # Try again on those errors only.
   for attempt in 1 2 3; do
     "${runner[@]}" "$tool" report "$out" -o "$work/report" 2> "$work/report-err.txt"
     status=$?
     cat "$work/report-err.txt" >&2
-    [ "$status" -ne 0 ] && grep -q "Xvfb failed to start" "$work/report-err.txt" && { sleep "$attempt"; continue; }
+    [ "$status" -ne 0 ] && grep -q -e "Xvfb failed to start" -e "bad X server connection" "$work/report-err.txt" && { sleep "$attempt"; continue; }
     break
   done
   [ "$status" -eq 0 ] || fail "report exited $status"
