@@ -10,12 +10,13 @@ if(Slicer_DIR)
   set(EXTENSION_NAME SlicerFlowCenterline)
   set(EXTENSION_HOMEPAGE "https://github.com/SlicerFlowCenterline/SlicerFlowCenterline")
   set(EXTENSION_CATEGORY "Vascular Modeling")
-  set(EXTENSION_CONTRIBUTORS "SlicerFlowCenterline developers")
-  set(EXTENSION_DESCRIPTION "Vessel centerlines from the isobaric surfaces of a steady flow simulation: \
-tetrahedral lumen mesh, finite-volume Stokes or Navier-Stokes flow, marching tetrahedra, branch tree and \
-Catmull-Rom splines; Markups curves, measurements and a path export for planning.")
+  set(EXTENSION_CONTRIBUTORS "SlicerFlowCenterline developers (SlicerFlowCenterline project)")
+  # No ";" in the description: it would cut the generated .s4ext description short.
+  set(EXTENSION_DESCRIPTION "Vessel centerlines from the isobaric surfaces of a steady flow simulation \
+(tetrahedral lumen mesh, finite-volume Stokes or Navier-Stokes flow, marching tetrahedra, branch tree, \
+Catmull-Rom splines), with Markups curves, measurements and a path export for catheter planning.")
   set(EXTENSION_ICONURL "https://raw.githubusercontent.com/SlicerFlowCenterline/SlicerFlowCenterline/main/Resources/Icons/FlowCenterline.png")
-  set(EXTENSION_SCREENSHOTURLS "")
+  set(EXTENSION_SCREENSHOTURLS "https://raw.githubusercontent.com/SlicerFlowCenterline/SlicerFlowCenterline/main/Resources/Screenshots/FlowCenterline-aorta.png")
   set(EXTENSION_DEPENDS "NA")
   find_package(MPI COMPONENTS C) # before Slicer finds Debian's VTK (VTK::mpi)
   find_package(Slicer REQUIRED)
@@ -51,20 +52,25 @@ find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIF
 include(${ITK_USE_FILE})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
-find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
-add_library(TetGen::TetGen UNKNOWN IMPORTED)
-set_target_properties(TetGen::TetGen PROPERTIES
-  IMPORTED_LOCATION "${TETGEN_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}"
-  INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
+include(${CMAKE_CURRENT_SOURCE_DIR}/CMake/FlowCenterlineTetGen.cmake)
 
 # Real vessel data lives beside the repository, never in it.
 set(FLOWCENTERLINE_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder holding vmtk/aorta-surface.vtp and the other real test data")
 
-# Qt5 for the Widgets/ panel and the standalone viewer (optional).
-find_package(Qt5 COMPONENTS Widgets Test QUIET)
+# Qt for the Widgets/ panel and the standalone viewer (optional): the major
+# version Slicer was built with (5.15, or 6 from Slicer 5.10), else Qt 5.
+if(Slicer_DIR AND DEFINED Slicer_REQUIRED_QT_VERSION)
+  string(REGEX MATCH "^[0-9]+" _fc_qt_major "${Slicer_REQUIRED_QT_VERSION}")
+  set(FLOWCENTERLINE_QT_VERSION_MAJOR ${_fc_qt_major})
+else()
+  set(FLOWCENTERLINE_QT_VERSION_MAJOR 5 CACHE STRING "Qt major version of the standalone build (5 or 6)")
+endif()
+set(_fc_qt Qt${FLOWCENTERLINE_QT_VERSION_MAJOR})
+find_package(${_fc_qt} COMPONENTS Widgets Test QUIET)
+set(FLOWCENTERLINE_QT_FOUND ${${_fc_qt}_FOUND})
+set(FLOWCENTERLINE_QT_WIDGETS_LIBRARY ${_fc_qt}::Widgets)
+set(FLOWCENTERLINE_QT_TEST_LIBRARY ${_fc_qt}::Test)
 
 enable_testing()
 if(Slicer_DIR)
@@ -78,14 +84,14 @@ if(Slicer_DIR)
 else()
   set(FLOWCENTERLINE_WIDGETS_LIBRARY FlowCenterlineWidgets)
 endif()
-if(Qt5_FOUND AND TARGET VTK::GUISupportQt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Widgets/CMakeLists.txt)
+if(FLOWCENTERLINE_QT_FOUND AND TARGET VTK::GUISupportQt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Widgets/CMakeLists.txt)
   add_subdirectory(Widgets)
 endif()
 
 # The Slicer module: MRML node, module logic (in Logic/), module and widget.
 if(Slicer_DIR)
   if(NOT TARGET ${FLOWCENTERLINE_WIDGETS_LIBRARY})
-    message(FATAL_ERROR "The Slicer module needs the Widgets/ panel: Qt5 and VTK::GUISupportQt were not found")
+    message(FATAL_ERROR "The Slicer module needs the Widgets/ panel: ${_fc_qt} and VTK::GUISupportQt were not found")
   endif()
   slicerMacroBuildLoadableModule(
     NAME ${MODULE_NAME}

@@ -19,18 +19,23 @@ QString qSlicerFlowCenterlineModule::helpText() const
             "Input: a vessel model or a segmentation segment, and a point list with one unselected point at "
             "the inlet and selected points at the outlets.<br>"
             "Output: a centerline model (Radius, Pressure, Abscissa per point), one curve per branch in a "
-            "folder tree that mirrors the branch tree, and a measurement table.");
+            "folder tree that mirrors the branch tree, and a measurement table.<br>"
+            "Documentation: <a href=\"https://github.com/SlicerFlowCenterline/SlicerFlowCenterline#readme\">"
+            "SlicerFlowCenterline</a>.<br>"
+            "The method is described in: <i>A 3D Tube-Object Centerline Extraction Algorithm Based on Steady "
+            "Fluid Dynamics</i>. Cite that paper when you publish results obtained with this module.");
 }
 
 QString qSlicerFlowCenterlineModule::acknowledgementText() const
 {
-  return tr("Method: centerline extraction from the isobaric surfaces of a steady flow simulation "
-            "(finite volume method, marching tetrahedra, Catmull-Rom splines). SlicerFlowCenterline project.");
+  return tr("Method: <i>A 3D Tube-Object Centerline Extraction Algorithm Based on Steady Fluid Dynamics</i> "
+            "(finite volume method, marching tetrahedra, Catmull-Rom splines). Tetrahedral meshes by TetGen "
+            "(Hang Si, WIAS Berlin; AGPL-3.0-or-later). SlicerFlowCenterline project.");
 }
 
 QStringList qSlicerFlowCenterlineModule::contributors() const
 {
-  return QStringList() << QString("SlicerFlowCenterline developers");
+  return QStringList() << QString("SlicerFlowCenterline developers (SlicerFlowCenterline project)");
 }
 
 QIcon qSlicerFlowCenterlineModule::icon() const
@@ -40,7 +45,7 @@ QIcon qSlicerFlowCenterlineModule::icon() const
 
 QStringList qSlicerFlowCenterlineModule::categories() const
 {
-  return QStringList() << "Vascular Modeling";
+  return QStringList() << qSlicerAbstractCoreModule::tr("Vascular Modeling");
 }
 
 QStringList qSlicerFlowCenterlineModule::dependencies() const

@@ -17,7 +17,7 @@ public:
   explicit qSlicerFlowCenterlineModule(QObject* parent = nullptr);
   ~qSlicerFlowCenterlineModule() override;
 
-  qSlicerGetTitleMacro("Flow Centerline");
+  qSlicerGetTitleMacro(tr("Flow Centerline"));
   QString helpText() const override;
   QString acknowledgementText() const override;
   QStringList contributors() const override;

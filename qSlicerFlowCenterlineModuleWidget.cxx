@@ -21,6 +21,7 @@
 
 #include <vtkCommand.h>
 #include <vtkNew.h>
+#include <vtkWeakPointer.h>
 
 #include <QCheckBox>
 #include <QFormLayout>
@@ -35,7 +36,11 @@ public:
     return vtkSlicerFlowCenterlineLogic::SafeDownCast(q->logic());
   }
 
-  vtkMRMLFlowCenterlineParametersNode* ParameterNode = nullptr;
+  // Weak: the scene owns the node and may delete it (Close Scene) before
+  // the selectors tell us their nodes are gone.
+  vtkWeakPointer<vtkMRMLFlowCenterlineParametersNode> ParameterNode;
+  // The node the running job was started from; its result goes there only.
+  vtkWeakPointer<vtkMRMLFlowCenterlineParametersNode> RunParameterNode;
   qMRMLNodeComboBox* InputSelector = nullptr;
   QLabel* SegmentLabel = nullptr;
   qMRMLSegmentSelectorWidget* SegmentSelector = nullptr;
@@ -122,6 +127,17 @@ void qSlicerFlowCenterlineModuleWidget::setup()
 
   d->Panel = new qFlowCenterlinePanelWidget;
   d->Panel->setInputFromHost(true);
+  d->Panel->runner()->setMessagePointFrame(fc::MessagePointFrame::SlicerRas); // Slicer's views show RAS
+  // Names for scripts and tests (slicer.util.findChild).
+  d->InputSelector->setObjectName("InputSelector");
+  d->SegmentSelector->setObjectName("SegmentSelector");
+  d->EndpointsSelector->setObjectName("EndpointsSelector");
+  d->PlaceWidget->setObjectName("EndpointsPlaceWidget");
+  d->CenterlineModelSelector->setObjectName("CenterlineModelSelector");
+  d->TableSelector->setObjectName("MeasurementsTableSelector");
+  d->FlowModelCheckBox->setObjectName("FlowModelCheckBox");
+  d->FlowModelSelector->setObjectName("FlowModelSelector");
+  d->Panel->setObjectName("FlowCenterlinePanel");
   layout->addWidget(d->Panel);
 
   for (qMRMLNodeComboBox* selector : { d->InputSelector, d->EndpointsSelector, d->CenterlineModelSelector,
@@ -142,6 +158,7 @@ void qSlicerFlowCenterlineModuleWidget::setup()
   connect(d->FlowModelCheckBox, SIGNAL(toggled(bool)), this, SLOT(onOutputNodeChanged()));
   connect(d->Panel->parametersWidget(), SIGNAL(parametersChanged()), this, SLOT(onParametersChanged()));
   connect(d->Panel, SIGNAL(aboutToApply()), this, SLOT(onAboutToApply()));
+  connect(d->Panel, SIGNAL(runStarted()), this, SLOT(onRunStarted()));
   connect(d->Panel, SIGNAL(runFinished(bool)), this, SLOT(onRunFinished(bool)));
 
   this->Superclass::setup();
@@ -161,29 +178,89 @@ qFlowCenterlinePanelWidget* qSlicerFlowCenterlineModuleWidget::panel() const
 
 void qSlicerFlowCenterlineModuleWidget::enter()
 {
+  this->selectSceneParameterNode(true);
   this->Superclass::enter();
-  this->setMRMLScene(this->mrmlScene()); // make sure a parameter node exists
+}
+
+void qSlicerFlowCenterlineModuleWidget::exit()
+{
+  this->Superclass::exit();
 }
 
 void qSlicerFlowCenterlineModuleWidget::setMRMLScene(vtkMRMLScene* scene)
 {
   this->Superclass::setMRMLScene(scene);
+  this->qvtkReconnect(scene, vtkMRMLScene::StartCloseEvent, this, SLOT(onSceneStartClose()));
+  this->qvtkReconnect(scene, vtkMRMLScene::EndCloseEvent, this, SLOT(onSceneEndClose()));
+  this->qvtkReconnect(scene, vtkMRMLScene::EndImportEvent, this, SLOT(onSceneEndImport()));
+  this->qvtkReconnect(scene, vtkMRMLScene::EndRestoreEvent, this, SLOT(onSceneEndImport()));
+  this->qvtkReconnect(scene, vtkMRMLScene::NodeRemovedEvent, this, SLOT(onNodeRemoved(vtkObject*, vtkObject*)));
+  this->selectSceneParameterNode(true);
+}
+
+void qSlicerFlowCenterlineModuleWidget::selectSceneParameterNode(bool create)
+{
+  vtkMRMLScene* scene = this->mrmlScene();
   vtkMRMLNode* node = nullptr;
   if (scene)
   {
-    // One parameter node per scene, saved with it; a loaded scene brings its own.
-    node = scene->GetFirstNodeByClass("vtkMRMLFlowCenterlineParametersNode");
-    if (!node && !scene->IsNodeClassRegistered("vtkMRMLFlowCenterlineParametersNode"))
+    // The last one: a scene imported from a file adds its node after ours.
+    std::vector<vtkMRMLNode*> nodes;
+    scene->GetNodesByClass("vtkMRMLFlowCenterlineParametersNode", nodes);
+    node = nodes.empty() ? nullptr : nodes.back();
+    if (!node && create)
     {
-      vtkNew<vtkMRMLFlowCenterlineParametersNode> nodeClass; // the logic registers it, if it has this scene
-      scene->RegisterNodeClass(nodeClass);
-    }
-    if (!node)
-    {
-      node = scene->AddNewNodeByClass("vtkMRMLFlowCenterlineParametersNode", "FlowCenterline");
+      if (!scene->IsNodeClassRegistered("vtkMRMLFlowCenterlineParametersNode"))
+      {
+        vtkNew<vtkMRMLFlowCenterlineParametersNode> nodeClass; // the logic registers it, if it has this scene
+        scene->RegisterNodeClass(nodeClass);
+      }
+      // A singleton, as Slicer's scripted modules keep theirs: Close Scene
+      // resets it instead of deleting it, and a scene loaded from a file
+      // copies its saved parameters into it.
+      vtkNew<vtkMRMLFlowCenterlineParametersNode> newNode;
+      newNode->SetName("FlowCenterline");
+      newNode->SetSingletonTag("FlowCenterline");
+      node = scene->AddNode(newNode);
     }
   }
   this->setParameterNode(node);
+}
+
+void qSlicerFlowCenterlineModuleWidget::onSceneStartClose()
+{
+  Q_D(qSlicerFlowCenterlineModuleWidget);
+  // A result computed from the closed scene's nodes has nowhere to go.
+  d->Panel->cancel();
+  d->RunParameterNode = nullptr;
+  this->setParameterNode(nullptr);
+}
+
+void qSlicerFlowCenterlineModuleWidget::onSceneEndClose()
+{
+  Q_D(qSlicerFlowCenterlineModuleWidget);
+  d->Panel->clearResult();
+  // A new empty scene: a parameter node when the panel is shown, else on enter().
+  this->selectSceneParameterNode(this->isEntered());
+}
+
+void qSlicerFlowCenterlineModuleWidget::onSceneEndImport()
+{
+  this->selectSceneParameterNode(this->isEntered());
+}
+
+void qSlicerFlowCenterlineModuleWidget::onNodeRemoved(vtkObject* /*scene*/, vtkObject* node)
+{
+  Q_D(qSlicerFlowCenterlineModuleWidget);
+  if (node && node == d->ParameterNode.GetPointer())
+  {
+    this->setParameterNode(nullptr);
+    vtkMRMLScene* scene = this->mrmlScene();
+    if (scene && !scene->IsClosing() && !scene->IsBatchProcessing())
+    {
+      this->selectSceneParameterNode(this->isEntered());
+    }
+  }
 }
 
 void qSlicerFlowCenterlineModuleWidget::setParameterNode(vtkMRMLNode* node)
@@ -200,6 +277,19 @@ void qSlicerFlowCenterlineModuleWidget::updateWidgetFromMRML()
   Q_D(qSlicerFlowCenterlineModuleWidget);
   vtkMRMLFlowCenterlineParametersNode* node = d->ParameterNode;
   this->setEnabled(node != nullptr);
+  if (!node && !d->Updating)
+  {
+    // No node: the selectors show nothing rather than the closed scene's nodes.
+    d->Updating = true;
+    for (qMRMLNodeComboBox* selector : { d->InputSelector, d->EndpointsSelector, d->CenterlineModelSelector,
+           d->TableSelector, d->FlowModelSelector })
+    {
+      selector->setCurrentNode(nullptr);
+    }
+    d->PlaceWidget->setCurrentNode(nullptr);
+    d->Updating = false;
+    return;
+  }
   if (!node || d->Updating)
   {
     return;
@@ -290,7 +380,13 @@ void qSlicerFlowCenterlineModuleWidget::onParametersChanged()
 void qSlicerFlowCenterlineModuleWidget::onAboutToApply()
 {
   Q_D(qSlicerFlowCenterlineModuleWidget);
+  if (!d->ParameterNode)
+  {
+    d->Panel->showError(tr("The module has no parameter node: open the module again."));
+    return;
+  }
   this->onParametersChanged();
+  const fc::ScopedMessagePointFrame messageFrame(fc::MessagePointFrame::SlicerRas);
   try
   {
     vtkSlicerFlowCenterlineLogic::PipelineInput input = vtkSlicerFlowCenterlineLogic::PrepareInput(d->ParameterNode);
@@ -304,17 +400,25 @@ void qSlicerFlowCenterlineModuleWidget::onAboutToApply()
   }
 }
 
+void qSlicerFlowCenterlineModuleWidget::onRunStarted()
+{
+  Q_D(qSlicerFlowCenterlineModuleWidget);
+  d->RunParameterNode = d->ParameterNode;
+}
+
 void qSlicerFlowCenterlineModuleWidget::onRunFinished(bool ok)
 {
   Q_D(qSlicerFlowCenterlineModuleWidget);
   vtkSlicerFlowCenterlineLogic* logic = d->logic(this);
-  if (!ok || !logic || !d->ParameterNode || !d->Panel->result())
+  vtkMRMLFlowCenterlineParametersNode* node = d->RunParameterNode;
+  d->RunParameterNode = nullptr;
+  if (!ok || !logic || !node || node != d->ParameterNode.GetPointer() || !d->Panel->result())
   {
-    return;
+    return; // failed, cancelled, or the scene it ran on was closed meanwhile
   }
   try
   {
-    logic->ApplyResult(d->ParameterNode, d->Panel->result()->Pipeline);
+    logic->ApplyResult(node, d->Panel->result()->Pipeline);
   }
   catch (const std::exception& e)
   {

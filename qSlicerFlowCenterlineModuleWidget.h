@@ -22,7 +22,11 @@ public:
   explicit qSlicerFlowCenterlineModuleWidget(QWidget* parent = nullptr);
   ~qSlicerFlowCenterlineModuleWidget() override;
 
+  // The panel always shows the scene's parameter node: entering the module
+  // makes one when the scene has none, a closed scene gets a new one (when
+  // the module is shown), an imported scene brings its own.
   void enter() override;
+  void exit() override;
   void setMRMLScene(vtkMRMLScene* scene) override;
 
   vtkMRMLFlowCenterlineParametersNode* parameterNode() const;
@@ -33,15 +37,23 @@ public slots:
 
 protected:
   void setup() override;
+  // The scene's parameter node (its last one: after an import, the imported
+  // one), made when there is none and `create` is on.
+  void selectSceneParameterNode(bool create);
   QScopedPointer<qSlicerFlowCenterlineModuleWidgetPrivate> d_ptr;
 
 protected slots:
+  void onSceneStartClose();
+  void onSceneEndClose();
+  void onSceneEndImport();
+  void onNodeRemoved(vtkObject* scene, vtkObject* node);
   void onInputNodeChanged(vtkMRMLNode* node);
   void onSegmentChanged(const QString& segmentId);
   void onEndpointsNodeChanged(vtkMRMLNode* node);
   void onOutputNodeChanged();
   void onParametersChanged();
   void onAboutToApply();
+  void onRunStarted();
   void onRunFinished(bool ok);
   void updateWidgetFromMRML();
 

@@ -10,11 +10,8 @@
 #include "Errors.h"
 #include "TextFile.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <vtksys/Process.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
@@ -25,6 +22,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -309,8 +307,7 @@ std::vector<BatchCase> ReadCaseList(const std::string& path)
 
 bool Exists(const std::string& path)
 {
-  struct stat info;
-  return stat(path.c_str(), &info) == 0;
+  return vtksys::SystemTools::FileExists(path);
 }
 
 std::string ReadSmallFile(const std::string& path)
@@ -336,21 +333,21 @@ std::string LastError(const std::string& logPath)
   return error;
 }
 
+// The running flowcenterline, to start each case with (portable: no /proc).
 std::string SelfPath(const char* argv0)
 {
-  char buffer[4096];
-  const ssize_t length = readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
-  if (length > 0)
+  const std::string given = argv0 ? argv0 : "flowcenterline";
+  if (given.find_first_of("/\\") != std::string::npos)
   {
-    buffer[length] = '\0';
-    return buffer;
+    return vtksys::SystemTools::CollapseFullPath(given);
   }
-  return argv0;
+  const std::string found = vtksys::SystemTools::FindProgram(given);
+  return found.empty() ? given : found;
 }
 
 CaseOutcome RunCase(const std::string& tool, const BatchCase& item, const std::string& folder, double timeoutSeconds)
 {
-  std::vector<std::string> arguments = { "flowcenterline", "extract", item.Input };
+  std::vector<std::string> arguments = { tool, "extract", item.Input };
   if (!item.Inlet.empty())
   {
     arguments.insert(arguments.end(), { "--inlet", item.Inlet });
@@ -361,46 +358,41 @@ CaseOutcome RunCase(const std::string& tool, const BatchCase& item, const std::s
   }
   arguments.insert(arguments.end(), item.Options.begin(), item.Options.end());
   arguments.insert(arguments.end(), { "-o", folder });
-  std::vector<char*> argv;
-  for (std::string& argument : arguments)
+  std::vector<const char*> argv;
+  for (const std::string& argument : arguments)
   {
-    argv.push_back(&argument[0]);
+    argv.push_back(argument.c_str());
   }
   argv.push_back(nullptr);
 
   const std::string logPath = folder + "/" + LogName;
   CaseOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
-  const pid_t child = fork();
-  if (child < 0)
+  // kwsys runs the child on every platform; what it prints goes to the case log.
+  std::ofstream log(logPath, std::ios::binary | std::ios::trunc);
+  std::unique_ptr<vtksysProcess, void (*)(vtksysProcess*)> process(vtksysProcess_New(), vtksysProcess_Delete);
+  vtksysProcess_SetCommand(process.get(), argv.data());
+  vtksysProcess_SetOption(process.get(), vtksysProcess_Option_HideWindow, 1);
+  vtksysProcess_Execute(process.get());
+  if (vtksysProcess_GetState(process.get()) == vtksysProcess_State_Error)
   {
-    throw ComputeError(std::string("batch: cannot start a process: ") + std::strerror(errno));
+    throw ComputeError("batch: cannot run " + tool + ": " + vtksysProcess_GetErrorString(process.get()));
   }
-  if (child == 0)
-  {
-    const int log = open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (log >= 0)
-    {
-      dup2(log, STDOUT_FILENO);
-      dup2(log, STDERR_FILENO);
-      close(log);
-    }
-    execv(tool.c_str(), argv.data());
-    std::fprintf(stderr, "flowcenterline: cannot run %s: %s\n", tool.c_str(), std::strerror(errno));
-    _exit(127);
-  }
-  int status = 0;
   bool timedOut = false, forwarded = false;
   for (;;)
   {
-    const pid_t done = waitpid(child, &status, WNOHANG);
-    if (done == child)
+    char* data = nullptr;
+    int length = 0;
+    double wait = 0.05;
+    const int pipe = vtksysProcess_WaitForData(process.get(), &data, &length, &wait);
+    if (pipe == vtksysProcess_Pipe_None)
     {
-      break;
+      break; // both pipes closed: the child has ended
     }
-    if (done < 0 && errno != EINTR)
+    if (pipe == vtksysProcess_Pipe_STDOUT || pipe == vtksysProcess_Pipe_STDERR)
     {
-      throw ComputeError(std::string("batch: lost the case process: ") + std::strerror(errno));
+      log.write(data, length);
+      log.flush();
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (InterruptRequested && !forwarded)
@@ -408,22 +400,21 @@ CaseOutcome RunCase(const std::string& tool, const BatchCase& item, const std::s
       // Ctrl-C reaches the whole process group; a kill of the batch alone
       // is passed on, so the case stops at its next check and writes nothing.
       forwarded = true;
-      kill(child, SIGINT);
+      vtksysProcess_Interrupt(process.get());
     }
     if (timeoutSeconds > 0 && elapsed > timeoutSeconds && !timedOut)
     {
       timedOut = true;
-      kill(child, SIGKILL);
-    }
-    if (done == 0)
-    {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      vtksysProcess_Kill(process.get());
     }
   }
+  vtksysProcess_WaitForExit(process.get(), nullptr);
+  log.close();
   outcome.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (WIFEXITED(status))
+  const int state = vtksysProcess_GetState(process.get());
+  if (state == vtksysProcess_State_Exited && !timedOut)
   {
-    outcome.ExitCode = WEXITSTATUS(status);
+    outcome.ExitCode = vtksysProcess_GetExitValue(process.get());
     outcome.Status = outcome.ExitCode == 0 ? "ok" : outcome.ExitCode == 4 ? "interrupted" : "failed";
     if (outcome.ExitCode != 0)
     {
@@ -434,22 +425,20 @@ CaseOutcome RunCase(const std::string& tool, const BatchCase& item, const std::s
       }
     }
   }
+  else if (timedOut)
+  {
+    outcome.ExitCode = 128 + 9;
+    outcome.Status = "timeout";
+    char text[96];
+    std::snprintf(text, sizeof(text), "stopped after %.0f s (--case-timeout)", timeoutSeconds);
+    outcome.Error = text;
+  }
   else
   {
-    const int signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-    outcome.ExitCode = 128 + signal;
-    if (timedOut)
-    {
-      outcome.Status = "timeout";
-      char text[96];
-      std::snprintf(text, sizeof(text), "stopped after %.0f s (--case-timeout)", timeoutSeconds);
-      outcome.Error = text;
-    }
-    else
-    {
-      outcome.Status = "crashed";
-      outcome.Error = std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
-    }
+    // An exception (a crash: signal on POSIX, an access violation on Windows).
+    outcome.ExitCode = vtksysProcess_GetExitException(process.get()) == vtksysProcess_Exception_Fault ? 128 + 11 : 128 + 6;
+    outcome.Status = "crashed";
+    outcome.Error = std::string("crashed: ") + vtksysProcess_GetExceptionString(process.get());
   }
   return outcome;
 }

@@ -7,6 +7,9 @@ namespace fc {
 
 // Set by SIGINT/SIGTERM; long runs stop at their next progress check.
 extern std::atomic<bool> InterruptRequested;
+// Progress as a Slicer CLI module reports it: <filter-progress> lines on
+// standard output (FlowCenterlineCLI), instead of lines on standard error.
+extern bool SlicerProgressOutput;
 
 int RunFlowCommand(int argc, char** argv);
 int RunExtractCommand(int argc, char** argv);

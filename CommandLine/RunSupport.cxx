@@ -107,14 +107,60 @@ vtkSmartPointer<vtkPolyData> ReadInputSurface(const CommandLineOptions& options)
   return surface;
 }
 
+int RunReportingErrors(const char* program, const std::function<int()>& run,
+  const std::function<std::string(const std::string&)>& name)
+{
+  auto named = [&name](const char* message) { return name ? name(message) : std::string(message); };
+  try
+  {
+    return run();
+  }
+  catch (const InputError& error)
+  {
+    std::fprintf(stderr, "%s: %s\n", program, named(error.what()).c_str());
+    return 2;
+  }
+  catch (const ComputeError& error)
+  {
+    std::fprintf(stderr, "%s: %s\n", program, named(error.what()).c_str());
+    return 3;
+  }
+  catch (const Cancelled&)
+  {
+    std::fprintf(stderr, "%s: interrupted; nothing was written\n", program);
+    return 4;
+  }
+  catch (const std::exception& error)
+  {
+    std::fprintf(stderr, "%s: internal error: %s\n", program, error.what());
+    return 3;
+  }
+}
+
+std::atomic<bool> InterruptRequested{ false };
+bool SlicerProgressOutput = false;
+
 void ConnectPipeline(FlowCenterlinePipeline& pipeline, const CommandLineOptions& options)
 {
   auto last = std::make_shared<std::string>();
+  auto lastFraction = std::make_shared<double>(-1);
   const bool quiet = options.Quiet;
-  pipeline.SetProgressCallback([&pipeline, last, quiet](const std::string& stage, double fraction, const std::string& detail) {
+  pipeline.SetProgressCallback([&pipeline, last, lastFraction, quiet](
+                                 const std::string& stage, double fraction, const std::string& detail) {
     if (InterruptRequested)
     {
       pipeline.Cancel();
+    }
+    if (SlicerProgressOutput)
+    {
+      // Slicer's progress bar; a line per 0.5 % is plenty.
+      if (fraction - *lastFraction >= 0.005 || fraction >= 1.0)
+      {
+        std::printf("<filter-progress>%.4f</filter-progress>\n", fraction);
+        std::fflush(stdout);
+        *lastFraction = fraction;
+      }
+      return;
     }
     const std::string line = stage + (detail.empty() ? "" : ": " + detail);
     if (!quiet && line != *last)

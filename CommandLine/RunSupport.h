@@ -5,6 +5,9 @@
 #include "FlowCenterlinePipeline.h"
 
 #include <vtkPolyData.h>
+
+#include <functional>
+#include <string>
 #include <vtkSmartPointer.h>
 
 namespace fc {
@@ -29,5 +32,11 @@ vtkSmartPointer<vtkPolyData> ReadInputSurface(const CommandLineOptions& options)
 void WriteDetectedEndpoints(const CommandLineOptions& options);
 
 void ConnectPipeline(FlowCenterlinePipeline& pipeline, const CommandLineOptions& options);
+
+// Runs a program's body and maps what it throws to the exit status (InputError
+// 2, ComputeError 3, Cancelled 4, anything else 3), printing "program: message"
+// on standard error; name() may add the input file to a message.
+int RunReportingErrors(const char* program, const std::function<int()>& run,
+  const std::function<std::string(const std::string&)>& name = {});
 
 } // namespace fc

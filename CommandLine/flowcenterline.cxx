@@ -4,16 +4,13 @@
 // 4 interrupted. Errors go to standard error as "flowcenterline: ...".
 #include "Commands.h"
 #include "Errors.h"
+#include "RunSupport.h"
 
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
-
-namespace fc {
-std::atomic<bool> InterruptRequested{ false };
-}
 
 namespace {
 
@@ -62,54 +59,36 @@ int main(int argc, char** argv)
   std::signal(SIGINT, RequestInterrupt);
   std::signal(SIGTERM, RequestInterrupt);
   const std::string command = argv[1];
-  try
-  {
-    if (command == "flow")
-    {
-      return fc::RunFlowCommand(argc, argv);
-    }
-    if (command == "extract")
-    {
-      return fc::RunExtractCommand(argc, argv);
-    }
-    if (command == "phantom")
-    {
-      return fc::RunPhantomCommand(argc, argv);
-    }
-    if (command == "path")
-    {
-      return fc::RunPathCommand(argc, argv);
-    }
-    if (command == "report")
-    {
-      return fc::RunReportCommand(argc, argv);
-    }
-    if (command == "batch")
-    {
-      return fc::RunBatchCommand(argc, argv);
-    }
-    std::fprintf(stderr, "flowcenterline: unknown command '%s'\n", command.c_str());
-    PrintUsage(stderr);
-    return 1;
-  }
-  catch (const fc::InputError& error)
-  {
-    std::fprintf(stderr, "flowcenterline: %s\n", NameInput(argc, argv, error.what()).c_str());
-    return 2;
-  }
-  catch (const fc::ComputeError& error)
-  {
-    std::fprintf(stderr, "flowcenterline: %s\n", NameInput(argc, argv, error.what()).c_str());
-    return 3;
-  }
-  catch (const fc::Cancelled&)
-  {
-    std::fprintf(stderr, "flowcenterline: interrupted; nothing was written\n");
-    return 4;
-  }
-  catch (const std::exception& error)
-  {
-    std::fprintf(stderr, "flowcenterline: internal error: %s\n", error.what());
-    return 3;
-  }
+  return fc::RunReportingErrors(
+    "flowcenterline",
+    [&]() {
+      if (command == "flow")
+      {
+        return fc::RunFlowCommand(argc, argv);
+      }
+      if (command == "extract")
+      {
+        return fc::RunExtractCommand(argc, argv);
+      }
+      if (command == "phantom")
+      {
+        return fc::RunPhantomCommand(argc, argv);
+      }
+      if (command == "path")
+      {
+        return fc::RunPathCommand(argc, argv);
+      }
+      if (command == "report")
+      {
+        return fc::RunReportCommand(argc, argv);
+      }
+      if (command == "batch")
+      {
+        return fc::RunBatchCommand(argc, argv);
+      }
+      std::fprintf(stderr, "flowcenterline: unknown command '%s'\n", command.c_str());
+      PrintUsage(stderr);
+      return 1;
+    },
+    [&](const std::string& message) { return NameInput(argc, argv, message); });
 }

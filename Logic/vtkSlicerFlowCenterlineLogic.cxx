@@ -15,6 +15,7 @@
 #include <vtkMRMLModelDisplayNode.h>
 #include <vtkMRMLModelNode.h>
 #include <vtkMRMLScene.h>
+#include <vtkMRMLSegmentationDisplayNode.h>
 #include <vtkMRMLSegmentationNode.h>
 #include <vtkMRMLStaticMeasurement.h>
 #include <vtkMRMLSubjectHierarchyNode.h>
@@ -187,6 +188,8 @@ std::vector<Eigen::Vector3d> EndpointsInLps(vtkMRMLMarkupsFiducialNode* endpoint
 
 vtkStandardNewMacro(vtkSlicerFlowCenterlineLogic);
 
+const double vtkSlicerFlowCenterlineLogic::InputOpacityAfterRun = 0.4;
+
 vtkSlicerFlowCenterlineLogic::vtkSlicerFlowCenterlineLogic() = default;
 vtkSlicerFlowCenterlineLogic::~vtkSlicerFlowCenterlineLogic() = default;
 
@@ -306,6 +309,7 @@ bool vtkSlicerFlowCenterlineLogic::Run(vtkMRMLFlowCenterlineParametersNode* node
     this->InvokeEvent(vtkCommand::ProgressEvent, &value);
   });
   bool ok = false;
+  const fc::ScopedMessagePointFrame messageFrame(fc::MessagePointFrame::SlicerRas);
   try
   {
     if (!this->GetMRMLScene())
@@ -494,5 +498,21 @@ void vtkSlicerFlowCenterlineLogic::ApplyResult(vtkMRMLFlowCenterlineParametersNo
       display->SetActiveScalarName("pressure");
       display->SetScalarVisibility(true);
     }
+  }
+
+  // The centerline runs inside the vessel: an opaque vessel hides it. As
+  // SlicerVMTK does, the input becomes see-through (unless the user already
+  // made it so).
+  vtkMRMLDisplayNode* inputDisplay = node->GetInputNode() ? node->GetInputNode()->GetDisplayNode() : nullptr;
+  if (auto* segmentationDisplay = vtkMRMLSegmentationDisplayNode::SafeDownCast(inputDisplay))
+  {
+    if (segmentationDisplay->GetOpacity3D() >= 1.0)
+    {
+      segmentationDisplay->SetOpacity3D(InputOpacityAfterRun);
+    }
+  }
+  else if (inputDisplay && inputDisplay->GetOpacity() >= 1.0)
+  {
+    inputDisplay->SetOpacity(InputOpacityAfterRun);
   }
 }

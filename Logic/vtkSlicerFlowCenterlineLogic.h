@@ -57,8 +57,11 @@ public:
   // centerline model (point data Radius, Pressure, Abscissa...), one curve per
   // branch in a subject-hierarchy folder tree mirroring the branch tree, the
   // measurement table, and the flow model when the node asks for it.
+  // The input is then shown see-through (opacity InputOpacityAfterRun) when
+  // it was opaque, so the centerline inside it can be seen.
   void ApplyResult(vtkMRMLFlowCenterlineParametersNode* parameterNode, const fc::PipelineResult& result);
 #endif
+  static const double InputOpacityAfterRun;
 
 protected:
   vtkSlicerFlowCenterlineLogic();

@@ -7,6 +7,8 @@ packages=(
   libvtk9-dev libinsighttoolkit5-dev libtet1.5-dev libeigen3-dev
   # the viewer and its tests (Qt5 with VTK's Qt widget), off-screen rendering
   qtbase5-dev libvtk9-qt-dev xvfb xauth
+  # the Slicer CLI description check (xmllint)
+  libxml2-utils
   # libFuzzer targets (Scripts/run-fuzzers.sh)
   clang libclang-rt-14-dev
 )

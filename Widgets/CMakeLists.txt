@@ -1,5 +1,5 @@
 # The Qt panel (usable inside Slicer) and the standalone FlowCenterlineViewer.
-# Added by the top-level CMakeLists.txt when Qt5 and VTK::GUISupportQt exist.
+# Added by the top-level CMakeLists.txt when Qt (5 or 6) and VTK::GUISupportQt exist.
 set(CMAKE_AUTOMOC ON)
 
 set(_fc_widgets_vtk_modules
@@ -44,7 +44,7 @@ if(Slicer_DIR)
 else()
   add_library(${_fc_widgets} STATIC ${_fc_widgets_sources})
   target_include_directories(${_fc_widgets} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${_fc_widgets} PUBLIC FlowCenterlinePipeline Qt5::Widgets ${_fc_widgets_vtk_modules})
+  target_link_libraries(${_fc_widgets} PUBLIC FlowCenterlinePipeline ${FLOWCENTERLINE_QT_WIDGETS_LIBRARY} ${_fc_widgets_vtk_modules})
   set_target_properties(${_fc_widgets} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 # "Detect ends" and segmentation input, where the Boundaries stage offers them.
@@ -59,7 +59,12 @@ target_link_libraries(FlowCenterlineViewer PRIVATE ${_fc_widgets})
 vtk_module_autoinit(TARGETS FlowCenterlineViewer MODULES ${_fc_widgets_vtk_modules})
 
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
-  if(TARGET Qt5::Test)
+  if(TARGET ${FLOWCENTERLINE_QT_TEST_LIBRARY})
     add_subdirectory(Testing)
   endif()
 endif()
+
+# Timing figures of the panel (not tests): flowcenterline-gui-benchmark.
+add_executable(flowcenterline-gui-benchmark Benchmark/FlowCenterlineGuiBenchmark.cxx)
+target_link_libraries(flowcenterline-gui-benchmark PRIVATE ${_fc_widgets})
+vtk_module_autoinit(TARGETS flowcenterline-gui-benchmark MODULES ${_fc_widgets_vtk_modules})

@@ -627,6 +627,15 @@ bool qFlowCenterlinePanelWidget::isRunning() const
   return this->Runner->isRunning();
 }
 
+void qFlowCenterlinePanelWidget::clearResult()
+{
+  this->clearError();
+  this->Progress->setValue(0);
+  this->Progress->setFormat(tr("%p%"));
+  this->ProgressLabel->clear();
+  this->setResult(nullptr);
+}
+
 void qFlowCenterlinePanelWidget::onProgress(const QString& stage, double fraction, const QString& detail)
 {
   if (this->Runner->isRunning())

@@ -76,6 +76,8 @@ public:
   bool isRunning() const;
   std::shared_ptr<const qFlowCenterlineRunResult> result() const { return this->Result; }
   bool hasResult() const { return this->Result != nullptr; }
+  // Forgets the result, the error and the progress (a host's scene was closed).
+  void clearResult();
 
   // Exports of the current result; false and the error shown on failure.
   bool exportAll(const QString& folder);        // fc::WriteCenterlineOutputs

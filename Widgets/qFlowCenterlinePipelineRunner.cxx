@@ -117,7 +117,9 @@ bool qFlowCenterlinePipelineRunner::start(vtkPolyData* surface, const fc::Pipeli
       Qt::QueuedConnection);
   });
 
-  this->Thread = QThread::create([self, pipeline, copy, parameters, isobarLevels, cancelRequested]() {
+  const fc::MessagePointFrame frame = this->MessageFrame;
+  this->Thread = QThread::create([self, pipeline, copy, parameters, isobarLevels, cancelRequested, frame]() {
+    const fc::ScopedMessagePointFrame messageFrame(frame);
     Outcome outcome = Outcome::Succeeded;
     QString message;
     auto result = std::make_shared<qFlowCenterlineRunResult>();

@@ -5,6 +5,7 @@
 // at most one every ProgressIntervalMs, always the latest (each update
 // repaints the window, which costs tens of milliseconds with a software
 // OpenGL). cancel() stops the run at the pipeline's next check.
+#include "Errors.h"
 #include "FlowCenterlinePipeline.h"
 
 #include <QElapsedTimer>
@@ -37,6 +38,9 @@ public:
 
   explicit qFlowCenterlinePipelineRunner(QObject* parent = nullptr);
   ~qFlowCenterlinePipelineRunner() override; // cancels and waits for a running job
+
+  // How error messages name points (inside Slicer: RAS).
+  void setMessagePointFrame(fc::MessagePointFrame frame) { this->MessageFrame = frame; }
 
   // Number of isobaric levels computed for display after the run (0: none).
   void setDisplayIsobarLevels(int levels) { this->DisplayIsobarLevels = levels; }
@@ -76,6 +80,7 @@ private:
   std::shared_ptr<std::atomic<bool>> CancelRequested;
   std::shared_ptr<const qFlowCenterlineRunResult> Result;
   int DisplayIsobarLevels = 12;
+  fc::MessagePointFrame MessageFrame = fc::MessagePointFrame::File;
   // The worker's latest progress, taken by the owner's thread.
   std::shared_ptr<qFlowCenterlineProgressMailbox> Mailbox;
   QTimer* ProgressTimer = nullptr; // waits out ProgressIntervalMs

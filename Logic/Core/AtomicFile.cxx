@@ -2,54 +2,73 @@
 #include "Errors.h"
 
 #include <atomic>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <dirent.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <filesystem>
+#include <random>
+#include <system_error>
 
 namespace fc {
+
+namespace fs = std::filesystem;
 
 namespace {
 std::atomic<int> TemporaryCounter{ 0 };
 
-std::string Extension(const std::string& path)
+// Unique to this process (two runs writing into one folder do not share
+// temporaries), without a POSIX process id.
+const std::string& ProcessToken()
 {
-  const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
-  return (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? std::string() : path.substr(dot);
+  static const std::string token = [] {
+    std::random_device device;
+    std::mt19937_64 generator((static_cast<unsigned long long>(device()) << 32) ^ device());
+    const char* digits = "0123456789abcdef";
+    std::string text;
+    for (unsigned long long bits = generator(), k = 0; k < 12; ++k, bits >>= 4)
+    {
+      text += digits[bits & 15];
+    }
+    return text;
+  }();
+  return token;
+}
+
+std::string TemporarySuffix()
+{
+  return ".tmp-" + ProcessToken() + "-" + std::to_string(TemporaryCounter++);
 }
 } // namespace
 
 AtomicFile::AtomicFile(std::string path)
   : Final(std::move(path))
 {
-  const size_t slash = this->Final.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? std::string() : this->Final.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? this->Final : this->Final.substr(slash + 1);
-  this->Temporary = folder + "." + name + ".tmp-" + std::to_string(getpid()) + "-" +
-    std::to_string(TemporaryCounter++) + Extension(this->Final);
+  const fs::path final = fs::u8path(this->Final);
+  // Same folder and the same extension: writers choose their format by it.
+  const fs::path temporary = final.parent_path() /
+    fs::u8path("." + final.filename().u8string() + TemporarySuffix() + final.extension().u8string());
+  this->Temporary = temporary.u8string();
 }
 
 AtomicFile::~AtomicFile()
 {
   if (!this->Committed)
   {
-    std::remove(this->Temporary.c_str());
+    std::error_code ignored;
+    fs::remove(fs::u8path(this->Temporary), ignored);
   }
 }
 
 void AtomicFile::Commit()
 {
-  struct stat info;
-  if (stat(this->Temporary.c_str(), &info) != 0 || info.st_size == 0)
+  std::error_code error;
+  const auto size = fs::file_size(fs::u8path(this->Temporary), error);
+  if (error || size == 0)
   {
     throw InputError(this->Final + ": could not be written (is the folder writable and the disk not full?)");
   }
-  if (std::rename(this->Temporary.c_str(), this->Final.c_str()) != 0)
+  // Replaces an existing file in one step, on Windows too (MoveFileEx semantics).
+  fs::rename(fs::u8path(this->Temporary), fs::u8path(this->Final), error);
+  if (error)
   {
-    throw InputError(this->Final + ": could not be put in place: " + std::strerror(errno));
+    throw InputError(this->Final + ": could not be put in place: " + error.message());
   }
   this->Committed = true;
 }
@@ -60,71 +79,39 @@ void MakeDirectories(const std::string& path)
   {
     return;
   }
-  std::string partial;
-  size_t start = 0;
-  while (start <= path.size())
+  // The first part of the path that exists and is not a folder is named.
+  fs::path partial;
+  for (const fs::path& part : fs::u8path(path))
   {
-    const size_t slash = path.find('/', start);
-    const size_t end = slash == std::string::npos ? path.size() : slash;
-    partial = path.substr(0, end);
-    if (!partial.empty())
+    partial /= part;
+    std::error_code error;
+    const fs::file_status status = fs::status(partial, error);
+    if (fs::exists(status) && !fs::is_directory(status))
     {
-      struct stat info;
-      if (stat(partial.c_str(), &info) != 0)
-      {
-        if (mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST)
-        {
-          throw InputError(partial + ": the folder could not be created: " + std::strerror(errno));
-        }
-      }
-      else if (!S_ISDIR(info.st_mode))
-      {
-        throw InputError(partial + ": exists and is not a folder");
-      }
+      throw InputError(partial.u8string() + ": exists and is not a folder");
     }
-    if (slash == std::string::npos)
-    {
-      break;
-    }
-    start = slash + 1;
+  }
+  std::error_code error;
+  fs::create_directories(fs::u8path(path), error);
+  if (error && !fs::is_directory(fs::u8path(path)))
+  {
+    throw InputError(path + ": the folder could not be created: " + error.message());
   }
 }
 
 void RemoveTree(const std::string& path)
 {
-  struct stat info;
-  if (lstat(path.c_str(), &info) != 0)
-  {
-    return;
-  }
-  if (S_ISDIR(info.st_mode))
-  {
-    if (DIR* folder = opendir(path.c_str()))
-    {
-      while (dirent* entry = readdir(folder))
-      {
-        const std::string name = entry->d_name;
-        if (name != "." && name != "..")
-        {
-          RemoveTree(path + "/" + name);
-        }
-      }
-      closedir(folder);
-    }
-    rmdir(path.c_str());
-  }
-  else
-  {
-    unlink(path.c_str());
-  }
+  std::error_code ignored;
+  fs::remove_all(fs::u8path(path), ignored);
 }
 
 void WriteOutputFolder(const std::string& folder, const std::function<void(const std::string&)>& write)
 {
-  struct stat info;
-  if (stat(folder.c_str(), &info) == 0)
+  std::error_code error;
+  const fs::file_status status = fs::status(fs::u8path(folder), error);
+  if (fs::exists(status))
   {
-    if (!S_ISDIR(info.st_mode))
+    if (!fs::is_directory(status))
     {
       throw InputError(folder + ": exists and is not a folder");
     }
@@ -132,23 +119,24 @@ void WriteOutputFolder(const std::string& folder, const std::function<void(const
     return;
   }
   std::string trimmed = folder;
-  while (trimmed.size() > 1 && trimmed.back() == '/')
+  while (trimmed.size() > 1 && (trimmed.back() == '/' || trimmed.back() == '\\'))
   {
     trimmed.pop_back();
   }
-  const size_t slash = trimmed.find_last_of('/');
-  if (slash != std::string::npos && slash > 0)
+  const fs::path parent = fs::u8path(trimmed).parent_path();
+  if (!parent.empty())
   {
-    MakeDirectories(trimmed.substr(0, slash));
+    MakeDirectories(parent.u8string());
   }
-  const std::string temporary = trimmed + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(TemporaryCounter++);
+  const std::string temporary = trimmed + TemporarySuffix();
   try
   {
     MakeDirectories(temporary);
     write(temporary);
-    if (std::rename(temporary.c_str(), trimmed.c_str()) != 0)
+    fs::rename(fs::u8path(temporary), fs::u8path(trimmed), error);
+    if (error)
     {
-      throw InputError(folder + ": could not be put in place: " + std::strerror(errno));
+      throw InputError(folder + ": could not be put in place: " + error.message());
     }
   }
   catch (...)

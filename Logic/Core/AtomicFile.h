@@ -18,7 +18,7 @@ public:
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   // Same folder and extension as the final file (writers pick formats by
-  // extension): "out/.flow.vtu.tmp-1234-0.vtu".
+  // extension): "out/.flow.vtu.tmp-3f9a0c1d2e4b-0.vtu".
   const std::string& TemporaryPath() const { return this->Temporary; }
   const std::string& FinalPath() const { return this->Final; }
   // Throws InputError naming the final path when the rename fails or the

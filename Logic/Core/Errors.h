@@ -27,7 +27,26 @@ public:
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-// "(x, y, z)" with two decimals, for messages that point at a place.
+// How FormatPoint writes a point. Geometry is in the file's coordinates
+// (LPS for everything Slicer reads); inside Slicer, whose views show world
+// RAS, messages name points in RAS and say so.
+enum class MessagePointFrame { File, SlicerRas };
+
+// For the current thread, until destroyed (the thread that runs a pipeline
+// sets it; the frame of the thread that made the scope is restored).
+class ScopedMessagePointFrame {
+public:
+  explicit ScopedMessagePointFrame(MessagePointFrame frame);
+  ~ScopedMessagePointFrame();
+  ScopedMessagePointFrame(const ScopedMessagePointFrame&) = delete;
+  ScopedMessagePointFrame& operator=(const ScopedMessagePointFrame&) = delete;
+
+private:
+  MessagePointFrame Previous;
+};
+
+// "(x, y, z)" with two decimals, for messages that point at a place; p in
+// LPS file coordinates. In the SlicerRas frame: "RAS (-x, -y, z)".
 std::string FormatPoint(const double p[3]);
 
 } // namespace fc

@@ -3,6 +3,7 @@ add_library(FlowCenterlineOutput STATIC
   TextFile.cxx
   CenterlinePolyData.cxx
   Markups.cxx
+  MarkupsFcsv.cxx
   TreeJson.cxx
   MeasurementsTable.cxx
   MeasurementsCsv.cxx
@@ -15,5 +16,5 @@ add_library(FlowCenterlineOutput STATIC
 target_include_directories(FlowCenterlineOutput PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineOutput
   PUBLIC FlowCenterlineCore FlowCenterlineMeasurements FlowCenterlineIsobars VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::IOXML)
+  PRIVATE VTK::IOXML VTK::vtksys)
 set_target_properties(FlowCenterlineOutput PROPERTIES POSITION_INDEPENDENT_CODE ON)

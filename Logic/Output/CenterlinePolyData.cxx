@@ -20,8 +20,9 @@
 #include <algorithm>
 #include <limits>
 #include <sstream>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <filesystem>
 
 namespace fc {
 
@@ -147,12 +148,12 @@ void CheckFolderWritable(const std::string& path)
 {
   const size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? std::string(".") : path.substr(0, std::max<size_t>(slash, 1));
-  struct stat info;
-  if (stat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
+  std::error_code error;
+  if (!std::filesystem::is_directory(std::filesystem::u8path(folder), error))
   {
     throw InputError(path + ": cannot be written: the folder " + folder + " does not exist");
   }
-  if (access(folder.c_str(), W_OK) != 0)
+  if (!vtksys::SystemTools::TestFileAccess(folder, vtksys::TEST_FILE_WRITE))
   {
     throw InputError(path + ": cannot be written: the folder " + folder + " is not writable");
   }

@@ -13,7 +13,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
-#include <sys/stat.h>
+#include <filesystem>
 
 namespace fc {
 
@@ -87,8 +87,8 @@ void ReadPointArray(vtkPolyData* polyData, const char* name, vtkIdList* ids, std
 
 CenterlineResult ReadCenterlineResult(const std::string& centerlineVtp, const std::string& treeJson)
 {
-  struct stat info;
-  if (stat(centerlineVtp.c_str(), &info) != 0)
+  std::error_code error;
+  if (!std::filesystem::exists(std::filesystem::u8path(centerlineVtp), error))
   {
     throw InputError(centerlineVtp + ": no such file (run flowcenterline extract first)");
   }

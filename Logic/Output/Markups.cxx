@@ -1,4 +1,5 @@
 #include "Markups.h"
+#include "MarkupsFcsv.h"
 #include "AtomicFile.h"
 #include "BranchMeasurements.h"
 #include "Errors.h"
@@ -413,7 +414,8 @@ std::vector<MarkupsControlPoint> ParsePointListMarkups(const JsonValue& document
 
 std::vector<MarkupsControlPoint> ReadPointListMarkups(const std::string& path)
 {
-  return ParsePointListMarkups(ReadJsonFile(path), path);
+  const bool fcsv = path.size() >= 5 && (path.compare(path.size() - 5, 5, ".fcsv") == 0 || path.compare(path.size() - 5, 5, ".FCSV") == 0);
+  return fcsv ? ReadPointListFcsv(path) : ParsePointListMarkups(ReadJsonFile(path), path);
 }
 
 } // namespace fc

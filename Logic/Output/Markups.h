@@ -48,6 +48,7 @@ void WriteEndpointMarkups(const CenterlineResult& result, const std::string& pat
 // Points without a defined position are skipped. Throws InputError naming
 // sourceName on anything that is not a valid point list.
 std::vector<MarkupsControlPoint> ParsePointListMarkups(const JsonValue& document, const std::string& sourceName);
+// A .fcsv file (Slicer's older point-list format) is read as such.
 std::vector<MarkupsControlPoint> ReadPointListMarkups(const std::string& path);
 
 } // namespace fc

@@ -7,4 +7,5 @@ target_link_libraries(FlowCenterlinePipeline PUBLIC
   FlowCenterlineCore FlowCenterlineSegmentation FlowCenterlineSurface FlowCenterlineBoundaries FlowCenterlineMesh FlowCenterlineFlow
   FlowCenterlineIsobars FlowCenterlineTree FlowCenterlineSpline FlowCenterlineMeasurements FlowCenterlineOutput
   FlowCenterlinePhantoms)
+target_link_libraries(FlowCenterlinePipeline PRIVATE VTK::vtksys)
 set_target_properties(FlowCenterlinePipeline PROPERTIES POSITION_INDEPENDENT_CODE ON)

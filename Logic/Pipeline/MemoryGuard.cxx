@@ -6,6 +6,7 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkPolyData.h>
+#include <vtksys/SystemInformation.hxx>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -16,7 +17,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace fc {
@@ -141,25 +141,11 @@ void MemoryGuard::CheckOrThrow(const CappedSurface& surface, const MeshParameter
 
 double MemoryGuard::DefaultLimitBytes()
 {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  double kilobytes = 0;
-  while (meminfo >> key)
-  {
-    if (key == "MemTotal:")
-    {
-      meminfo >> kilobytes;
-      break;
-    }
-    meminfo.ignore(256, '\n');
-  }
-  if (kilobytes > 0)
-  {
-    return 0.5 * kilobytes * 1024;
-  }
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long pageSize = sysconf(_SC_PAGESIZE);
-  return pages > 0 && pageSize > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(pageSize) : 0;
+  // kwsys asks the operating system (Linux, Windows, macOS alike).
+  vtksys::SystemInformation system;
+  system.RunMemoryCheck();
+  const double mebibytes = static_cast<double>(system.GetTotalPhysicalMemory());
+  return mebibytes > 0 ? 0.5 * mebibytes * 1024 * 1024 : 0;
 }
 
 void MemoryGuard::SetLimitBytes(double bytes)

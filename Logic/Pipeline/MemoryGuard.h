@@ -33,7 +33,7 @@ public:
   // naming --max-memory and the --cells-across that would fit.
   static void CheckOrThrow(const CappedSurface& surface, const MeshParameters& mesh, double maxBytes);
 
-  // Half the machine's RAM (MemTotal of /proc/meminfo).
+  // Half the machine's physical memory.
   static double DefaultLimitBytes();
   // The process-wide limit the pipeline checks against: set once by the
   // command line (--max-memory); 0 or never set means DefaultLimitBytes().

@@ -18,15 +18,15 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
+#include <filesystem>
 
 namespace fc {
 
 namespace {
 bool Exists(const std::string& path)
 {
-  struct stat info;
-  return stat(path.c_str(), &info) == 0;
+  std::error_code error;
+  return std::filesystem::exists(std::filesystem::u8path(path), error);
 }
 
 vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path)

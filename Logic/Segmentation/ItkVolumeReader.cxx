@@ -4,6 +4,10 @@
 #include <itkImageFileReader.h>
 #include <itkImageIOBase.h>
 #include <itkImageIOFactory.h>
+#include <itkMetaImageIOFactory.h>
+#include <itkNiftiImageIOFactory.h>
+#include <itkNrrdImageIOFactory.h>
+#include <itkObjectFactoryBase.h>
 #include <itkVectorImage.h>
 
 #include <vtkFloatArray.h>
@@ -11,9 +15,39 @@
 #include <vtkPointData.h>
 
 #include <algorithm>
+#include <mutex>
 #include <new>
 
 namespace fc {
+
+namespace {
+// A Slicer extension build defines ITK_NO_IO_FACTORY_REGISTER_MANAGER, so the
+// image IOs are not registered by including ITK's headers: register the three
+// formats read here ourselves, once, unless something already did.
+template <class Factory>
+void RegisterOnce()
+{
+  for (itk::ObjectFactoryBase* factory : itk::ObjectFactoryBase::GetRegisteredFactories())
+  {
+    if (dynamic_cast<Factory*>(factory))
+    {
+      return;
+    }
+  }
+  Factory::RegisterOneFactory();
+}
+
+} // namespace
+
+void RegisterImageIOFactories()
+{
+  static std::once_flag once;
+  std::call_once(once, [] {
+    RegisterOnce<itk::NrrdImageIOFactory>();
+    RegisterOnce<itk::NiftiImageIOFactory>();
+    RegisterOnce<itk::MetaImageIOFactory>();
+  });
+}
 
 ItkVolume ReadItkVolume(const std::string& path, int layer)
 {
@@ -21,6 +55,7 @@ ItkVolume ReadItkVolume(const std::string& path, int layer)
   ImageType::Pointer image;
   // ITK's warnings would go to the console; errors still come as exceptions.
   itk::Object::GlobalWarningDisplayOff();
+  RegisterImageIOFactories();
   try
   {
     itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);

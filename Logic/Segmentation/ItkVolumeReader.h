@@ -22,4 +22,9 @@ struct ItkVolume {
 // absent layer.
 ItkVolume ReadItkVolume(const std::string& path, int layer);
 
+// Registers ITK's NRRD, NIfTI and MetaImage IO (once; ReadItkVolume calls it).
+// Needed where ITK_NO_IO_FACTORY_REGISTER_MANAGER is set, as in a Slicer
+// extension build; harmless elsewhere.
+void RegisterImageIOFactories();
+
 } // namespace fc

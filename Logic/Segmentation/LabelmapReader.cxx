@@ -6,7 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <sys/stat.h>
+#include <filesystem>
 
 namespace fc {
 
@@ -45,8 +45,8 @@ bool IsLabelmapFile(const std::string& path)
 
 BinaryLabelmap ReadBinaryLabelmap(const std::string& path, const LabelmapReadOptions& options)
 {
-  struct stat info;
-  if (stat(path.c_str(), &info) != 0)
+  std::error_code error;
+  if (!std::filesystem::exists(std::filesystem::u8path(path), error))
   {
     throw InputError(path + ": no such file");
   }

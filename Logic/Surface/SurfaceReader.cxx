@@ -31,7 +31,7 @@
 #include <cstdio>
 #include <vector>
 #include <mutex>
-#include <sys/stat.h>
+#include <filesystem>
 
 namespace fc {
 
@@ -390,16 +390,19 @@ vtkSmartPointer<vtkPolyData> PrepareSurface(vtkPolyData* input, const std::strin
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
 {
   const std::string what = "surface file '" + path + "'";
-  struct stat info;
-  if (stat(path.c_str(), &info) != 0)
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(fs::u8path(path), error);
+  if (!fs::exists(status))
   {
     throw InputError(what + ": the file does not exist");
   }
-  if (S_ISDIR(info.st_mode))
+  if (fs::is_directory(status))
   {
     throw InputError(what + ": this is a folder, not a file");
   }
-  if (info.st_size == 0)
+  const std::uintmax_t fileSize = fs::file_size(fs::u8path(path), error);
+  if (fileSize == 0 && !error)
   {
     throw InputError(what + ": the file is empty");
   }
@@ -409,7 +412,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   std::string format;
   if (extension == ".stl")
   {
-    const std::string problem = CheckStlIntegrity(path, static_cast<long long>(info.st_size));
+    const std::string problem = CheckStlIntegrity(path, static_cast<long long>(fileSize));
     if (!problem.empty())
     {
       throw InputError(what + ": the file could not be read as STL (" + problem + ")");

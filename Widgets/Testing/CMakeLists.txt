@@ -2,7 +2,7 @@
 # display with OpenGL: under xvfb-run when it is installed, else Qt's
 # offscreen platform (which works only where it offers OpenGL).
 add_executable(qFlowCenterlineWidgetsTest qFlowCenterlineWidgetsTest.cxx)
-target_link_libraries(qFlowCenterlineWidgetsTest PRIVATE ${FLOWCENTERLINE_WIDGETS_LIBRARY} Qt5::Test)
+target_link_libraries(qFlowCenterlineWidgetsTest PRIVATE ${FLOWCENTERLINE_WIDGETS_LIBRARY} ${FLOWCENTERLINE_QT_TEST_LIBRARY})
 vtk_module_autoinit(TARGETS qFlowCenterlineWidgetsTest MODULES ${_fc_widgets_vtk_modules})
 set(_fc_widgets_test_output ${CMAKE_CURRENT_BINARY_DIR}/Output)
 file(MAKE_DIRECTORY ${_fc_widgets_test_output})

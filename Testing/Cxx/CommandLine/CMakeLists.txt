@@ -47,3 +47,15 @@ if(FLOWCENTERLINE_ENABLE_SANITIZERS AND "report" IN_LIST checks)
   set_tests_properties(CommandLine.report PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:strict_string_checks=1")
 endif()
+
+# The Slicer CLI module, run as Slicer runs it from its --xml description.
+# FLOWCENTERLINE_SEM_XSD: SlicerExecutionModel's ModuleDescription.xsd, to
+# validate the description against (from a SlicerExecutionModel source tree).
+find_package(Python3 COMPONENTS Interpreter)
+set(FLOWCENTERLINE_SEM_XSD "" CACHE FILEPATH "SlicerExecutionModel's ModuleDescription.xsd (optional)")
+if(TARGET FlowCenterlineCLI AND Python3_Interpreter_FOUND)
+  add_test(NAME CommandLine.slicer-cli
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/SlicerCLIRun.py $<TARGET_FILE:FlowCenterlineCLI>
+      $<TARGET_FILE:flowcenterline> ${scratch}/slicer-cli "${FLOWCENTERLINE_SEM_XSD}")
+  set_tests_properties(CommandLine.slicer-cli PROPERTIES TIMEOUT 300 LABELS "CommandLine")
+endif()

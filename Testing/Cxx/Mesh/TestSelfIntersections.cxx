@@ -62,10 +62,8 @@ int main()
          fc::MakeStenosisTube(1.0, 20.0) })
   {
     const Surface s = FromPolyData(phantom.Capped.Surface);
-    const auto start = std::chrono::steady_clock::now();
     const size_t found = CountIntersections(s);
-    std::printf("%s: %zu triangles, %zu intersecting pairs (%.1f ms)\n", phantom.Name.c_str(), s.Triangles.size(),
-      found, 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::printf("%s: %zu triangles, %zu intersecting pairs\n", phantom.Name.c_str(), s.Triangles.size(), found);
     FC_CHECK(found == 0);
   }
 
@@ -168,10 +166,8 @@ int main()
     { 209.18, 100.82, 33.00 } };
   const fc::CappedSurface capped = fc::CutAndCapBoundaries(fc::ReadSurface(path), endpoints);
   const Surface aorta = FromPolyData(capped.Surface);
-  const auto start = std::chrono::steady_clock::now();
   const size_t found = CountIntersections(aorta);
-  std::printf("capped aorta: %zu triangles, %zu intersecting pairs (%.1f ms)\n", aorta.Triangles.size(), found,
-    1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::printf("capped aorta: %zu triangles, %zu intersecting pairs\n", aorta.Triangles.size(), found);
   FC_CHECK(found == 0);
 #endif
   return EXIT_SUCCESS;

@@ -168,5 +168,26 @@ int main()
     FC_CHECK_THROWS(fc::ReadPointListMarkups(folder + "/absent.mrk.json"), fc::InputError);
   }
   std::printf("curves and endpoints in %s pass the schema checks\n", folder.c_str());
+  // .fcsv, as Slicer writes a CLI module's point list: LPS as written, RAS
+  // negated to LPS, the sel column read, a malformed row named by its line.
+  {
+    const std::string lps = fctest::OutputFile("points-lps.fcsv");
+    std::ofstream(lps) << "# Markups fiducial file version = 5.2\n# CoordinateSystem = LPS\n"
+                          "# columns = id,x,y,z,ow,ox,oy,oz,vis,sel,lock,label,desc,associatedNodeID\n"
+                          "vtkMRMLMarkupsFiducialNode_0,1.5,-2,3,0,0,0,1,1,0,0,inlet,,\n"
+                          "vtkMRMLMarkupsFiducialNode_1,4,5,6,0,0,0,1,1,1,0,\"out, 1\",,\n";
+    const std::vector<fc::MarkupsControlPoint> points = fc::ReadPointListMarkups(lps);
+    FC_CHECK(points.size() == 2);
+    FC_CHECK(points[0].Position.isApprox(Eigen::Vector3d(1.5, -2, 3)));
+    FC_CHECK(!points[0].Selected && points[1].Selected);
+    FC_CHECK(points[1].Label == "out, 1");
+    const std::string ras = fctest::OutputFile("points-ras.fcsv");
+    std::ofstream(ras) << "# Markups fiducial file version = 4.11\n# CoordinateSystem = 0\n"
+                          "vtkMRMLMarkupsFiducialNode_0,1.5,-2,3,0,0,0,1,1,1,0,F-1,,\n";
+    FC_CHECK(fc::ReadPointListMarkups(ras).front().Position.isApprox(Eigen::Vector3d(-1.5, 2, 3)));
+    const std::string bad = fctest::OutputFile("points-bad.fcsv");
+    std::ofstream(bad) << "# CoordinateSystem = LPS\nvtkMRMLMarkupsFiducialNode_0,1.5,oops,3\n";
+    FC_CHECK(fctest::Contains(fctest::ErrorMessage<fc::InputError>([&] { fc::ReadPointListMarkups(bad); }), "line 2"));
+  }
   return EXIT_SUCCESS;
 }

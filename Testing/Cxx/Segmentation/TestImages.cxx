@@ -3,6 +3,8 @@
 #include <itkImage.h>
 #include <itkImageFileWriter.h>
 
+#include "ItkVolumeReader.h"
+
 namespace fctest {
 
 template <unsigned int D>
@@ -31,6 +33,7 @@ void Write(const std::string& path, const std::vector<int>& dims, const std::vec
   image->SetDirection(m);
   image->Allocate();
   std::copy(values.begin(), values.end(), image->GetBufferPointer());
+  fc::RegisterImageIOFactories(); // as the reader does: a Slicer extension build registers none
   auto writer = itk::ImageFileWriter<ImageType>::New();
   writer->SetFileName(path);
   writer->SetInput(image);

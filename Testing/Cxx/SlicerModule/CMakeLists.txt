@@ -6,15 +6,17 @@ set(KIT_TEST_SRCS
   vtkMRMLFlowCenterlineParametersNodeTest1.cxx
   vtkSlicerFlowCenterlineLogicTest1.cxx
   qSlicerFlowCenterlineModuleWidgetTest1.cxx
+  vtkMRMLMarkupsJsonReadTest1.cxx
   )
 slicerMacroConfigureModuleCxxTestDriver(
   NAME ${KIT}
   SOURCES ${KIT_TEST_SRCS}
-  TARGET_LIBRARIES FlowCenterlinePhantoms vtkSlicerMarkupsModuleLogic Qt5::Test
+  TARGET_LIBRARIES FlowCenterlinePhantoms FlowCenterlineOutput vtkSlicerMarkupsModuleLogic vtkSlicerMarkupsModuleMRML ${FLOWCENTERLINE_QT_TEST_LIBRARY}
   WITH_VTK_DEBUG_LEAKS_CHECK
   WITH_VTK_ERROR_OUTPUT_CHECK
   )
 simple_test(vtkMRMLFlowCenterlineParametersNodeTest1)
 simple_test(vtkSlicerFlowCenterlineLogicTest1)
 simple_test(qSlicerFlowCenterlineModuleWidgetTest1)
+simple_test(vtkMRMLMarkupsJsonReadTest1 ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(vtkSlicerFlowCenterlineLogicTest1 qSlicerFlowCenterlineModuleWidgetTest1 PROPERTIES TIMEOUT 600)

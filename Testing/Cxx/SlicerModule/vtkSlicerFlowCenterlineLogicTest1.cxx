@@ -96,6 +96,7 @@ int vtkSlicerFlowCenterlineLogicTest1(int, char*[])
   auto* model = vtkMRMLModelNode::SafeDownCast(scene->AddNewNodeByClass("vtkMRMLModelNode", "Y phantom"));
   model->SetAndObservePolyData(phantom.ClosedSurface);
   model->SetAndObserveTransformNodeID(transform->GetID());
+  model->CreateDefaultDisplayNodes();
 
   // World positions: the outlets first (selected), the inlet last (unselected).
   auto* endpoints = vtkMRMLMarkupsFiducialNode::SafeDownCast(
@@ -140,6 +141,8 @@ int vtkSlicerFlowCenterlineLogicTest1(int, char*[])
   CHECK_NOT_NULL(node->GetFlowModelNode());
   CHECK_BOOL(node->GetFlowModelNode()->GetMesh()->GetNumberOfPoints() > 100, true);
   CHECK_INT(CountBranchFolders(scene), 1);
+  // The opaque input became see-through, so the centerline inside shows.
+  CHECK_DOUBLE(model->GetDisplayNode()->GetOpacity(), vtkSlicerFlowCenterlineLogic::InputOpacityAfterRun);
 
   // Every curve point inside the lumen and near the analytic centerline, in
   // world coordinates; each outlet's path as long as the analytic one.
@@ -260,6 +263,17 @@ int vtkSlicerFlowCenterlineLogicTest1(int, char*[])
   CHECK_STD_STRING(node->GetNthBranchCurveNodeID(0), firstCurveId);
   CHECK_INT(scene->GetNumberOfNodesByClass("vtkMRMLMarkupsCurveNode"), 3);
   log.CancelAtFirst = false;
+
+  // A point far from the vessel: the message names it in Slicer's RAS, as the
+  // views show it (world (-x, -y, z) of the LPS the pipeline works in).
+  {
+    const int far = endpoints->AddControlPointWorld(vtkVector3d(123.0, 45.0, 6.0));
+    endpoints->SetNthControlPointSelected(far, true);
+    CHECK_BOOL(logic->Run(node), false);
+    std::cout << "far point: " << logic->GetErrorMessage() << std::endl;
+    CHECK_BOOL(logic->GetErrorMessage().find("RAS (123.00, 45.00, 6.00)") != std::string::npos, true);
+    endpoints->RemoveNthControlPoint(far);
+  }
 
   // No endpoints: false, with a message that says what to place.
   node->SetEndpointsNodeID(nullptr);
