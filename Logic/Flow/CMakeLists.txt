@@ -5,6 +5,7 @@ add_library(FlowCenterlineFlow STATIC
   FlowSolver.cxx
   LocalVesselRadius.cxx
   FlowFieldWriter.cxx
+  FlowFieldReader.cxx
 )
 target_include_directories(FlowCenterlineFlow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineFlow PUBLIC FlowCenterlineCore PRIVATE VTK::CommonDataModel VTK::IOXML Threads::Threads)

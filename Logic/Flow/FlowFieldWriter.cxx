@@ -1,10 +1,12 @@
 #include "FlowFieldWriter.h"
 #include "AtomicFile.h"
 #include "Errors.h"
+#include "FlowFieldReader.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -41,6 +43,7 @@ vtkUnstructuredGrid* NewFlowFieldGrid(const TetMesh& mesh, const FlowField* fiel
     boundaryIds->InsertNextValue(mesh.FaceBoundaryIds[f]);
   }
   grid->GetCellData()->AddArray(boundaryIds);
+  AddBoundaryFieldData(grid->GetFieldData(), mesh.Boundaries);
   if (field)
   {
     vtkNew<vtkDoubleArray> pressure;
