@@ -15,6 +15,7 @@ set(FLOWCENTERLINE_STAGES
   Report      # pictures and the HTML report (only with VTK's OpenGL rendering)
   Phantoms    # tubes with analytic centerlines, for tests and samples
   Pipeline    # the whole job, with progress and cancellation
+  Filters     # the method as VTK filters (vtkAlgorithm subclasses over the stages)
 )
 # Developers working on some stages may build only those:
 # -DFLOWCENTERLINE_ONLY_STAGES="Core;Mesh;Flow".
