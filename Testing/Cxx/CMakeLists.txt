@@ -19,7 +19,7 @@ function(flowcenterline_add_test name)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/Output)
 
-foreach(group Core Segmentation Surface Boundaries Mesh Flow Isobars Tree Spline Measurements Output Report Phantoms Pipeline CommandLine Reliability)
+foreach(group Core Segmentation Surface Boundaries Mesh Flow Isobars Tree Spline Measurements Output Report Phantoms Pipeline Filters CommandLine Reliability)
   if(FLOWCENTERLINE_ONLY_STAGES AND NOT group IN_LIST FLOWCENTERLINE_ONLY_STAGES)
     continue()
   endif()

@@ -1,0 +1,8 @@
+# The method as VTK filters (Logic/Filters): a VTK pipeline of the stage
+# filters and the composite filter against fc::FlowCenterlinePipeline, bit for
+# bit; re-execution of only the stages that changed; progress, abort, errors.
+set(libraries FlowCenterlineFilters FlowCenterlinePipeline FlowCenterlinePhantoms VTK::IOXML)
+flowcenterline_add_test(FiltersPipelineTest SOURCES FiltersPipelineTest.cxx LIBRARIES ${libraries})
+flowcenterline_add_test(FiltersCompositeTest SOURCES FiltersCompositeTest.cxx LIBRARIES ${libraries})
+flowcenterline_add_test(FiltersAbortTest SOURCES FiltersAbortTest.cxx LIBRARIES ${libraries})
+flowcenterline_add_test(FiltersBadInputTest SOURCES FiltersBadInputTest.cxx LIBRARIES ${libraries})
