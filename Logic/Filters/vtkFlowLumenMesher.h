@@ -35,7 +35,9 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Inlet first, then one or more outlets (mm, the surface's coordinates).
-  /// Used when input port 1 is not connected. Default: none.
+  /// Used when input port 1 is not connected. Default: none. (vtkPoints are
+  /// float unless SetDataTypeToDouble(): the requested points stored with the
+  /// boundaries are then rounded.)
   void SetEndpoints(vtkPoints* endpoints);
   vtkPoints* GetEndpoints() { return this->Endpoints; }
 

@@ -25,16 +25,25 @@ int UpdateStatus(vtkAlgorithm* algorithm, fctest::EventRecorder* errors)
   return algorithm->GetExecutive()->Update();
 }
 
-// A closed tube with the wall triangles around z = 5 (half way) removed.
+// A closed tube with the wall triangles near (R, 0, 5) (half way along) removed.
 vtkSmartPointer<vtkPolyData> TubeWithHole(const fc::Phantom& tube)
 {
   vtkNew<vtkPolyData> copy;
   copy->DeepCopy(tube.ClosedSurface);
+  copy->BuildLinks();
+  const Eigen::Vector3d hole(tube.NominalRadius, 0, 5);
   for (vtkIdType c = 0; c < copy->GetNumberOfCells(); ++c)
   {
-    double bounds[6];
-    copy->GetCell(c)->GetBounds(bounds);
-    if (bounds[4] > 4.8 && bounds[5] < 5.2 && bounds[0] > 0)
+    vtkNew<vtkIdList> points;
+    copy->GetCellPoints(c, points);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (vtkIdType k = 0; k < points->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      copy->GetPoint(points->GetId(k), p);
+      centroid += Eigen::Vector3d(p[0], p[1], p[2]) / static_cast<double>(points->GetNumberOfIds());
+    }
+    if ((centroid - hole).norm() < 0.75)
     {
       copy->DeleteCell(c);
     }
@@ -62,7 +71,10 @@ int Run()
   // A hole half way along the tube, far from both ends: the cutter's InputError, word for word.
   {
     const vtkSmartPointer<vtkPolyData> holed = TubeWithHole(tube);
-    FC_CHECK(holed->GetNumberOfCells() < tube.ClosedSurface->GetNumberOfCells());
+    const vtkIdType removed = tube.ClosedSurface->GetNumberOfCells() - holed->GetNumberOfCells();
+    std::printf("hole: %lld of %lld triangles removed\n", static_cast<long long>(removed),
+      static_cast<long long>(tube.ClosedSurface->GetNumberOfCells()));
+    FC_CHECK(removed > 0 && removed < tube.ClosedSurface->GetNumberOfCells() / 10);
     const std::string expected =
       fctest::ErrorMessage<fc::InputError>([&] { fc::CutAndCapBoundaries(holed, tube.Endpoints); });
     FC_CHECK(!expected.empty());

@@ -59,6 +59,10 @@ int Run()
   vtkNew<vtkIsobarCenterlineFilter> centerline;
   centerline->SetInputConnection(0, solver->GetOutputPort());
   centerline->SetInputConnection(1, mesher->GetOutputPort(1));
+  vtkNew<fctest::EventRecorder> mesherProgress, solverProgress, centerlineProgress;
+  mesher->AddObserver(vtkCommand::ProgressEvent, mesherProgress);
+  solver->AddObserver(vtkCommand::ProgressEvent, solverProgress);
+  centerline->AddObserver(vtkCommand::ProgressEvent, centerlineProgress);
   const std::string centerlinePath = fctest::OutputFile("filters-y-centerline.vtp");
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(centerline->GetOutputPort(0));
@@ -68,6 +72,13 @@ int Run()
   FC_CHECK(std::string(centerline->GetErrorMessage()).empty());
   FC_CHECK(fctest::SamePolyData(expected, ReadPolyData(centerlinePath), "filters' centerline.vtp"));
   FC_CHECK(fctest::SamePolyData(expected, centerline->GetOutput(0), "filters' centerline"));
+  // Each filter's progress: from 0 to 1, never backwards, with steps between.
+  for (fctest::EventRecorder* progress : { mesherProgress.Get(), solverProgress.Get(), centerlineProgress.Get() })
+  {
+    FC_CHECK(progress->Progress.size() >= 3);
+    FC_CHECK(progress->Monotonic());
+    FC_CHECK(progress->Progress.front() == 0.0 && progress->Progress.back() == 1.0);
+  }
   // The intermediate products are the pipeline's.
   FC_CHECK(fctest::SamePolyData(reference.Capped.Surface, vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(1)), "capped surface"));
   vtkSmartPointer<vtkUnstructuredGrid> flowGrid;

@@ -44,6 +44,7 @@ inline fc::PipelineParameters FilterPipelineParameters(const fc::Phantom& phanto
 inline vtkSmartPointer<vtkPoints> EndpointPoints(const std::vector<Eigen::Vector3d>& endpoints)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble(); // float points would round the endpoints the pipeline gets
   for (const Eigen::Vector3d& p : endpoints)
   {
     points->InsertNextPoint(p.data());
