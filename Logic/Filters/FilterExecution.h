@@ -34,6 +34,8 @@ public:
   template <class Work>
   int Run(Work&& work, std::string& errorMessage);
   bool WasCancelled() const { return this->Stopped; }
+  // What the last Run failed on: the filters' ErrorKind values.
+  int ErrorKind() const { return this->Kind; }
 
 private:
   int Fail(const std::string& message, std::string& errorMessage) const;
@@ -43,7 +45,12 @@ private:
   std::thread::id Owner;
   std::shared_ptr<double> Reported; // the highest progress sent so far
   bool Stopped = false;
+  int Kind = 0;
 };
+
+// GetErrorKind() of the filters: which fc:: error the message comes from (the
+// command line maps them to exit codes 2 and 3).
+enum FilterErrorKind : int { NoFilterError = 0, FilterInputError = 1, FilterComputeError = 2, FilterOtherError = 3 };
 
 int FailWithError(vtkAlgorithm* algorithm, const std::string& message);
 
@@ -52,6 +59,7 @@ int FilterExecution::Run(Work&& work, std::string& errorMessage)
 {
   errorMessage.clear();
   this->Stopped = false;
+  this->Kind = NoFilterError;
   try
   {
     work();
@@ -62,8 +70,19 @@ int FilterExecution::Run(Work&& work, std::string& errorMessage)
     this->Stopped = true;
     return 1;
   }
+  catch (const fc::InputError& error)
+  {
+    this->Kind = FilterInputError;
+    return this->Fail(error.what(), errorMessage);
+  }
+  catch (const fc::ComputeError& error)
+  {
+    this->Kind = FilterComputeError;
+    return this->Fail(error.what(), errorMessage);
+  }
   catch (const std::exception& error)
   {
+    this->Kind = FilterOtherError;
     return this->Fail(error.what(), errorMessage);
   }
 }

@@ -67,6 +67,21 @@ vtkPoints* vtkFlowCenterlineFilter::GetEndpoints()
   return this->Mesher->GetEndpoints();
 }
 
+vtkFlowLumenMesher* vtkFlowCenterlineFilter::GetLumenMesher()
+{
+  return this->Mesher;
+}
+
+vtkSteadyFlowSolver* vtkFlowCenterlineFilter::GetFlowSolver()
+{
+  return this->Solver;
+}
+
+vtkIsobarCenterlineFilter* vtkFlowCenterlineFilter::GetCenterlineFilter()
+{
+  return this->Centerline;
+}
+
 vtkPolyData* vtkFlowCenterlineFilter::GetCappedSurfaceOutput()
 {
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
@@ -154,6 +169,7 @@ int vtkFlowCenterlineFilter::RequestData(vtkInformation*, vtkInformationVector**
 {
   ++this->NumberOfExecutions;
   this->ErrorMessage.clear();
+  this->ErrorKind = 0;
   this->Cancelled = false;
   this->ReportedProgress = 0;
   SetInputIfChanged(this->Mesher, 0, vtkPolyData::GetData(inputVector[0], 0));
@@ -175,14 +191,18 @@ int vtkFlowCenterlineFilter::RequestData(vtkInformation*, vtkInformationVector**
   struct Stage {
     vtkAlgorithm* Algorithm;
     const char* (*Error)(vtkAlgorithm*);
+    int (*Kind)(vtkAlgorithm*);
     bool (*Stopped)(vtkAlgorithm*);
   };
   const Stage stages[] = {
     { this->Mesher, [](vtkAlgorithm* a) { return static_cast<vtkFlowLumenMesher*>(a)->GetErrorMessage(); },
+      [](vtkAlgorithm* a) { return static_cast<vtkFlowLumenMesher*>(a)->GetErrorKind(); },
       [](vtkAlgorithm* a) { return static_cast<vtkFlowLumenMesher*>(a)->GetCancelled(); } },
     { this->Solver, [](vtkAlgorithm* a) { return static_cast<vtkSteadyFlowSolver*>(a)->GetErrorMessage(); },
+      [](vtkAlgorithm* a) { return static_cast<vtkSteadyFlowSolver*>(a)->GetErrorKind(); },
       [](vtkAlgorithm* a) { return static_cast<vtkSteadyFlowSolver*>(a)->GetCancelled(); } },
     { this->Centerline, [](vtkAlgorithm* a) { return static_cast<vtkIsobarCenterlineFilter*>(a)->GetErrorMessage(); },
+      [](vtkAlgorithm* a) { return static_cast<vtkIsobarCenterlineFilter*>(a)->GetErrorKind(); },
       [](vtkAlgorithm* a) { return static_cast<vtkIsobarCenterlineFilter*>(a)->GetCancelled(); } },
   };
   for (const Stage& stage : stages)
@@ -200,6 +220,7 @@ int vtkFlowCenterlineFilter::RequestData(vtkInformation*, vtkInformationVector**
     {
       this->ErrorMessage = *stage.Error(stage.Algorithm) ? stage.Error(stage.Algorithm)
                                                          : std::string(stage.Algorithm->GetClassName()) + " failed";
+      this->ErrorKind = *stage.Error(stage.Algorithm) ? stage.Kind(stage.Algorithm) : fc::FilterOtherError;
       return fc::FailWithError(this, this->ErrorMessage);
     }
     if (stage.Stopped(stage.Algorithm))
@@ -226,4 +247,5 @@ void vtkFlowCenterlineFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Centerline->PrintSelf(os, indent.GetNextIndent());
   os << indent << "NumberOfExecutions: " << this->NumberOfExecutions << "\n";
   os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
+  os << indent << "ErrorKind: " << this->ErrorKind << "\n";
 }

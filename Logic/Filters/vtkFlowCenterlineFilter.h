@@ -41,9 +41,9 @@ public:
   vtkPoints* GetEndpoints();
 
   /// The stages, for their parameters and diagnostics.
-  vtkFlowLumenMesher* GetLumenMesher() { return this->Mesher; }
-  vtkSteadyFlowSolver* GetFlowSolver() { return this->Solver; }
-  vtkIsobarCenterlineFilter* GetCenterlineFilter() { return this->Centerline; }
+  vtkFlowLumenMesher* GetLumenMesher();
+  vtkSteadyFlowSolver* GetFlowSolver();
+  vtkIsobarCenterlineFilter* GetCenterlineFilter();
 
   vtkPolyData* GetCappedSurfaceOutput();
   vtkUnstructuredGrid* GetFlowOutput();
@@ -51,6 +51,8 @@ public:
 
   /// The text of the last run's error (the failing stage's), or "".
   const char* GetErrorMessage() { return this->ErrorMessage.c_str(); }
+  /// The failing stage's GetErrorKind(): 0 none, 1 bad input, 2 compute error, 3 other.
+  vtkGetMacro(ErrorKind, int);
   /// Whether the last run stopped on AbortExecute.
   bool GetCancelled() { return this->Cancelled; }
   /// How many times RequestData ran.
@@ -76,6 +78,7 @@ protected:
   std::atomic<vtkAlgorithm*> RunningStage{ nullptr }; // the stage an abort goes to
   double ReportedProgress = 0;
   std::string ErrorMessage;
+  int ErrorKind = 0;
   bool Cancelled = false;
   int NumberOfExecutions = 0;
 

@@ -129,6 +129,7 @@ int vtkFlowLumenMesher::RequestData(vtkInformation*, vtkInformationVector** inpu
     },
     this->ErrorMessage);
   this->Cancelled = execution.WasCancelled();
+  this->ErrorKind = execution.ErrorKind();
   if (status == 0 || this->Cancelled)
   {
     grid->Initialize();
@@ -151,4 +152,5 @@ void vtkFlowLumenMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CheckSelfIntersections: " << this->GetCheckSelfIntersections() << "\n";
   os << indent << "NumberOfExecutions: " << this->NumberOfExecutions << "\n";
   os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
+  os << indent << "ErrorKind: " << this->ErrorKind << "\n";
 }

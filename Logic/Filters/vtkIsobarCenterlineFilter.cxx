@@ -23,7 +23,7 @@
 vtkStandardNewMacro(vtkIsobarCenterlineFilter);
 
 namespace {
-// Share of the run the inscribed radius takes (the pipeline's 0.03 of 0.15).
+// The centerline takes 0.12 of the pipeline's last 0.15, the inscribed radius the rest.
 constexpr double CenterlineShare = 0.12 / 0.15;
 
 // The grid's boundary triangles with their BoundaryId, as a surface to
@@ -116,6 +116,7 @@ int vtkIsobarCenterlineFilter::RequestData(
     },
     this->ErrorMessage);
   this->Cancelled = execution.WasCancelled();
+  this->ErrorKind = execution.ErrorKind();
   if (status == 0 || this->Cancelled)
   {
     this->Centerline = fc::CenterlineResult();
@@ -151,4 +152,5 @@ void vtkIsobarCenterlineFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfDisplayIsobars: " << this->NumberOfDisplayIsobars << "\n";
   os << indent << "NumberOfExecutions: " << this->NumberOfExecutions << "\n";
   os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
+  os << indent << "ErrorKind: " << this->ErrorKind << "\n";
 }

@@ -106,6 +106,8 @@ public:
 
   /// The text of the last run's error (fc::InputError / fc::ComputeError), or "".
   const char* GetErrorMessage() { return this->ErrorMessage.c_str(); }
+  /// What it was: 0 none, 1 bad input (fc::InputError), 2 the stage could not finish (fc::ComputeError), 3 other.
+  vtkGetMacro(ErrorKind, int);
   /// Whether the last run stopped on AbortExecute.
   bool GetCancelled() { return this->Cancelled; }
   /// How many times RequestData ran (for checking what a pipeline re-executes).
@@ -143,6 +145,7 @@ protected:
   int NumberOfDisplayIsobars = 24;
   fc::CenterlineResult Centerline;
   std::string ErrorMessage;
+  int ErrorKind = 0;
   bool Cancelled = false;
   int NumberOfExecutions = 0;
   std::atomic<bool> CancelFlag{ false };

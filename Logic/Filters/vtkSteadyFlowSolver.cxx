@@ -46,6 +46,7 @@ int vtkSteadyFlowSolver::RequestData(vtkInformation*, vtkInformationVector** inp
     },
     this->ErrorMessage);
   this->Cancelled = execution.WasCancelled();
+  this->ErrorKind = execution.ErrorKind();
   if (status == 0 || this->Cancelled)
   {
     this->Field = fc::FlowField();
@@ -72,4 +73,5 @@ void vtkSteadyFlowSolver::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxLinearIterations: " << this->GetMaxLinearIterations() << "\n";
   os << indent << "NumberOfExecutions: " << this->NumberOfExecutions << "\n";
   os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
+  os << indent << "ErrorKind: " << this->ErrorKind << "\n";
 }

@@ -7,3 +7,4 @@ flowcenterline_add_test(FiltersPipelineTest SOURCES FiltersPipelineTest.cxx LIBR
 flowcenterline_add_test(FiltersCompositeTest SOURCES FiltersCompositeTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(FiltersAbortTest SOURCES FiltersAbortTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(FiltersBadInputTest SOURCES FiltersBadInputTest.cxx LIBRARIES ${libraries})
+flowcenterline_add_test(FiltersAortaTest SOURCES FiltersAortaTest.cxx LIBRARIES ${libraries})

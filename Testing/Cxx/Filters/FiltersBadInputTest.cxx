@@ -4,6 +4,7 @@
 // endpoint, a grid without pressure, a parameter out of range.
 #include "BoundaryCutter.h"
 #include "Errors.h"
+#include "FilterExecution.h"
 #include "FiltersTesting.h"
 #include "TestingMacros.h"
 #include "vtkFlowCenterlineFilter.h"
@@ -66,6 +67,7 @@ int Run()
     FC_CHECK(fctest::Contains(mesher->GetErrorMessage(), "give one inlet and at least one outlet"));
     FC_CHECK(!errors->Errors.empty() && fctest::Contains(errors->Errors.front(), mesher->GetErrorMessage()));
     FC_CHECK(mesher->GetOutput()->GetNumberOfCells() == 0);
+    FC_CHECK(mesher->GetErrorKind() == fc::FilterInputError);
   }
 
   // A hole half way along the tube, far from both ends: the cutter's InputError, word for word.
@@ -92,6 +94,7 @@ int Run()
     vtkNew<fctest::EventRecorder> compositeErrors;
     FC_CHECK(UpdateStatus(filter, compositeErrors) == 0);
     FC_CHECK(std::string(filter->GetErrorMessage()) == expected);
+    FC_CHECK(filter->GetErrorKind() == fc::FilterInputError);
     FC_CHECK(compositeErrors->Errors.size() >= 1 && fctest::Contains(compositeErrors->Errors.front(), expected));
     FC_CHECK(filter->GetFlowSolver()->GetNumberOfExecutions() == 0);
     FC_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
