@@ -102,6 +102,9 @@ Labelmap input (NRRD, NIfTI .nii/.nii.gz, MetaImage .mha/.mhd, Slicer .seg.nrrd)
 
 Mesh:
   --cells-across N         cells across the local vessel diameter inside the lumen (default 8)
+  --straight-cells-across N  extract only: cells across where the cross-section does not change
+                           (default 4; at most --cells-across, which holds at bifurcations, stenoses)
+  --straight-wall-refinement F  extract only: --wall-refinement there (default 3)
   --min-cells-across N     the input surface is kept when it resolves this many (default 6);
                            coarser surfaces are refined to --cells-across
   --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)
@@ -215,6 +218,8 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
     else if (key == "summary-json") options.SummaryJson = true;
     else if (key == "quiet") options.Quiet = true;
     else if (key == "cells-across") p.Mesh.CellsAcrossDiameter = ParseNumber(key, value());
+    else if (key == "straight-cells-across") p.Mesh.StraightCellsAcrossDiameter = ParseNumber(key, value());
+    else if (key == "straight-wall-refinement") p.Mesh.StraightWallRefinement = ParseNumber(key, value());
     else if (key == "min-cells-across") p.Mesh.MinimumCellsAcrossDiameter = ParseNumber(key, value());
     else if (key == "wall-refinement") p.Mesh.WallRefinement = ParseNumber(key, value());
     else if (key == "radius-edge-ratio") p.Mesh.RadiusEdgeRatio = ParseNumber(key, value());

@@ -3,6 +3,7 @@ add_library(FlowCenterlineMesh STATIC
   LocalRadius.cxx
   LumenMesher.cxx
   SelfIntersections.cxx
+  SizeField.cxx
   SurfaceCoarsening.cxx
 )
 target_include_directories(FlowCenterlineMesh PUBLIC

@@ -1,8 +1,8 @@
 #include "LumenMesher.h"
 
 #include "Errors.h"
-#include "LocalRadius.h"
 #include "SelfIntersections.h"
+#include "SizeField.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -171,10 +171,12 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
   }
   if (!(parameters.CellsAcrossDiameter >= 1) || !(parameters.RadiusEdgeRatio > 1.0) ||
     !(parameters.WallRefinement >= 1) || parameters.MaxEdgeLength < 0 ||
-    !(parameters.MinimumCellsAcrossDiameter >= 1))
+    !(parameters.MinimumCellsAcrossDiameter >= 1) || !(parameters.StraightCellsAcrossDiameter >= 1) ||
+    !(parameters.StraightWallRefinement >= 1))
   {
     throw InputError("MeshLumen: invalid mesh parameters (CellsAcrossDiameter >= 1, RadiusEdgeRatio > 1, "
-                     "WallRefinement >= 1, MaxEdgeLength >= 0, MinimumCellsAcrossDiameter >= 1)");
+                     "WallRefinement >= 1, MaxEdgeLength >= 0, MinimumCellsAcrossDiameter >= 1, "
+                     "StraightCellsAcrossDiameter >= 1, StraightWallRefinement >= 1)");
   }
   progress.Report("Meshing lumen", 0.0);
 
@@ -190,13 +192,9 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     }
   }
 
-  // Size field: wall edge length from the local diameter.
-  const std::vector<double> localRadius = EstimateLocalRadius(surface, boundaryIds, capped.Boundaries);
-  std::vector<double> wallSize(numberOfPoints);
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    wallSize[v] = WallEdgeLength(localRadius[v], parameters);
-  }
+  // Size field: wall edge length from the local diameter (SizeField.h).
+  const WallSizes sizes = ComputeWallSizes(surface, boundaryIds, capped.Boundaries, parameters);
+  const std::vector<double>& wallSize = sizes.EdgeLength;
   progress.Check();
 
   // Keep the surface as given (-Y) when it already resolves the vessel: almost
@@ -242,7 +240,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       // With a kept surface the wall triangles already fix the size there; the
       // metric lets cells grow toward the axis. Otherwise the metric must also
       // drive the refinement of the boundary itself.
-      in.pointmtrlist[v] = MetricPerEdgeLength * (keepSurface ? parameters.WallRefinement * wallSize[v] : wallSize[v]);
+      in.pointmtrlist[v] = MetricPerEdgeLength * (keepSurface ? sizes.AxisEdgeLength[v] : wallSize[v]);
     }
     in.numberoffacets = static_cast<int>(numberOfCells);
     in.facetlist = new tetgenio::facet[numberOfCells];

@@ -11,6 +11,22 @@ struct MeshParameters {
   // while extraction takes 1.3 instead of 2.4 s; Poiseuille's pressure drop
   // errs +1.0 instead of +0.7 % (measured, see Testing/Benchmark).
   double CellsAcrossDiameter = 8;
+  // What the mesh serves. Pressure (`flow`): CellsAcrossDiameter everywhere,
+  // for Poiseuille's pressure drop. Centerline (`extract`): the isobars'
+  // centres hardly move with the resolution where the lumen keeps its
+  // cross-section, so there StraightCellsAcrossDiameter (at most
+  // CellsAcrossDiameter) suffices, and CellsAcrossDiameter is asked for only
+  // where the cross-section changes (bifurcations, stenoses): the number of
+  // tetrahedra then follows the surface and the branches, not the vessel's
+  // length over its radius (ComputeWallSizes, SizeField.h).
+  enum class SizeField { Pressure, Centerline };
+  SizeField Purpose = SizeField::Pressure;
+  double StraightCellsAcrossDiameter = 4;
+  // Centerline only: WallRefinement where the cross-section does not change.
+  // On VMTK's aorta 4 cells across and 3 here: 36k tetrahedra instead of 97k
+  // (8 and 1.25 everywhere), 4.7 instead of 4.3 % of R from VMTK's
+  // centerline (measured, issue 14).
+  double StraightWallRefinement = 3;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise TetGen refines it to the CellsAcrossDiameter size.

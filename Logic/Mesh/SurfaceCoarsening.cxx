@@ -1,6 +1,6 @@
 #include "SurfaceCoarsening.h"
 #include "Boundary.h"
-#include "LocalRadius.h"
+#include "SizeField.h"
 #include "CappedSurface.h"
 #include "SelfIntersections.h"
 #include "SurfaceCheck.h"
@@ -109,12 +109,9 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
     wallTriangles += boundaryIds[c] == WallId ? 1 : 0;
   }
   // The wall edge length MeshLumen will ask for.
-  const std::vector<double> localRadius = EstimateLocalRadius(cappedSurface, boundaryIds, capped.Boundaries);
-  std::vector<double> wallSize(localRadius.size());
-  for (size_t v = 0; v < localRadius.size(); ++v)
-  {
-    wallSize[v] = WallEdgeLength(localRadius[v], parameters);
-  }
+  const WallSizes sizes = ComputeWallSizes(cappedSurface, boundaryIds, capped.Boundaries, parameters);
+  const std::vector<double>& localRadius = sizes.LocalRadius;
+  const std::vector<double>& wallSize = sizes.EdgeLength;
   const double needed = NeededWallTriangles(cappedSurface, boundaryIds, wallSize);
   // The kept surface may have edges up to twice the wall size (MeshLumen's
   // rule); 3.5 x the needed count of equilateral triangles stays well within

@@ -103,9 +103,13 @@ PipelineResult FlowCenterlinePipeline::Run(vtkPolyData* surface, const PipelineP
 {
   this->CancelFlag = false;
   ValidateCenterlineParameters(parameters.Centerline);
+  // The mesh serves the centerline here, not the pressure drop: fine only
+  // where the cross-section changes (MeshParameters::SizeField).
+  PipelineParameters centerline = parameters;
+  centerline.Mesh.Purpose = MeshParameters::SizeField::Centerline;
   PipelineResult result;
-  this->RunFlowStages(surface, parameters, result, 1.0);
-  this->RunCenterlineStages(parameters, result);
+  this->RunFlowStages(surface, centerline, result, 1.0);
+  this->RunCenterlineStages(centerline, result);
   this->StageProgress(0, 1).Report("Done", 1.0);
   return result;
 }

@@ -1,6 +1,6 @@
 #include "MemoryGuard.h"
 #include "Errors.h"
-#include "LocalRadius.h"
+#include "SizeField.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -49,10 +49,8 @@ MemoryEstimate MemoryGuard::Estimate(const CappedSurface& capped, const MeshPara
   {
     boundaryIds[c] = static_cast<int>(tags->GetTuple1(c));
   }
-  const std::vector<double> radius = EstimateLocalRadius(surface, boundaryIds, capped.Boundaries);
-  const double cells = std::max(1.0, mesh.CellsAcrossDiameter);
-  // The interior grows from the wall size toward WallRefinement x wall size.
-  const double growth = 0.5 * (1.0 + std::max(1.0, mesh.WallRefinement));
+  const WallSizes sizes = ComputeWallSizes(surface, boundaryIds, capped.Boundaries, mesh);
+  const std::vector<double>& radius = sizes.LocalRadius;
 
   // Lumen volume by the divergence theorem; the density of tetrahedra
   // (1 / volume of one) weighted over the lumen, each wall triangle standing
@@ -79,12 +77,12 @@ MemoryEstimate MemoryGuard::Estimate(const CappedSurface& capped, const MeshPara
     }
     const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
     const double r = (radius[pts[0]] + radius[pts[1]] + radius[pts[2]]) / 3.0;
-    double edge = 2.0 * r / cells;
-    if (mesh.MaxEdgeLength > 0)
+    // The interior grows from the wall size toward the axis size.
+    double edge = 0;
+    for (int i = 0; i < 3; ++i)
     {
-      edge = std::min(edge, mesh.MaxEdgeLength);
+      edge += 0.5 * (sizes.EdgeLength[pts[i]] + sizes.AxisEdgeLength[pts[i]]) / 3.0;
     }
-    edge *= growth;
     const double w = area * r;
     if (!(w > 0) || !(edge > 0))
     {

@@ -1,5 +1,11 @@
 // flowcenterline-benchmark [--aorta SURFACE] [--pipes N1,N2,...] [--solver coupled|simple]
 //                          [--no-centerline] [--verbose] [--repeat K] [--output-folder DIR]
+// flowcenterline-benchmark --peer PROGRAM [--cases A,B,...] [--runs N] [--peer-timeout S]
+//                          [--flowcenterline PROGRAM] [--extract-options "..."]
+//
+// With --peer: the whole `flowcenterline extract` process against a peer
+// centerline program taking the same arguments, on the shapes of
+// BenchmarkShapes (PeerComparison.h); nothing else runs.
 //
 // Per stage (read, boundary cut, TetGen, flow, centerline, write): wall time
 // and peak resident memory, the peak reset between stages (write "5" to
@@ -7,6 +13,8 @@
 // aorta (when the shared data is there) and generated straight pipes of about
 // the requested numbers of tetrahedra, then fits cost ~ N^k over the pipes.
 #include "AtomicFile.h"
+#include "BenchmarkShapes.h"
+#include "PeerComparison.h"
 #include "BoundaryCutter.h"
 #include "CenterlineExtraction.h"
 #include "CenterlinePolyData.h"
@@ -36,6 +44,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -163,6 +172,9 @@ struct Options {
   bool Centerline = true;
   bool Verbose = false;
   std::string OutputFolder = "";
+  std::string Peer = "";
+  fcbench::PeerOptions PeerRun;
+  std::vector<std::string> Cases = fcbench::BenchmarkShapeNames();
 };
 
 void Print(const CaseFigures& figures)
@@ -333,7 +345,15 @@ void RunWholePipeline(CaseFigures& figures, vtkPolyData* surface, const std::vec
 
 int main(int argc, char** argv)
 {
+  if (argc > 1 && std::string(argv[1]) == "--measure-child")
+  {
+    return fcbench::MeasureChildMain(argc, argv, 2);
+  }
   Options options;
+#ifdef FLOWCENTERLINE_PROGRAM
+  options.PeerRun.Ours = FLOWCENTERLINE_PROGRAM;
+#endif
+  options.PeerRun.Self = std::filesystem::absolute(argv[0]).string();
   const char* data = std::getenv("FLOWCENTERLINE_SHARED_DATA");
   options.Aorta = std::string(data ? data : "/work/shared/data") + "/vmtk/aorta-surface.vtp";
   options.OutputFolder = "/tmp/flowcenterline-benchmark";
@@ -394,6 +414,52 @@ int main(int argc, char** argv)
     {
       options.Mesh.CellsAcrossDiameter = std::atof(argv[++i]);
     }
+    else if (arg == "--peer" && hasValue)
+    {
+      options.Peer = argv[++i];
+    }
+    else if (arg == "--flowcenterline" && hasValue)
+    {
+      options.PeerRun.Ours = argv[++i];
+    }
+    else if (arg == "--extract-options" && hasValue)
+    {
+      std::stringstream words(argv[++i]);
+      for (std::string word; words >> word;)
+      {
+        options.PeerRun.OursExtra.push_back(word);
+      }
+    }
+    else if (arg == "--runs" && hasValue)
+    {
+      options.PeerRun.Runs = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--peer-timeout" && hasValue)
+    {
+      options.PeerRun.TimeoutSeconds = std::atof(argv[++i]);
+    }
+    else if (arg == "--cases" && hasValue)
+    {
+      options.Cases.clear();
+      std::stringstream names(argv[++i]);
+      for (std::string name; std::getline(names, name, ',');)
+      {
+        if (!name.empty())
+        {
+          options.Cases.push_back(name);
+        }
+      }
+    }
+    else if (arg == "--size-field" && hasValue)
+    {
+      // centerline: the mesh `extract` makes; pressure (default here): `flow`'s.
+      options.Mesh.Purpose = std::string(argv[++i]) == "centerline" ? fc::MeshParameters::SizeField::Centerline
+                                                                    : fc::MeshParameters::SizeField::Pressure;
+    }
+    else if (arg == "--straight-cells-across" && hasValue)
+    {
+      options.Mesh.StraightCellsAcrossDiameter = std::atof(argv[++i]);
+    }
     else if (arg == "--verbose")
     {
       options.Verbose = true;
@@ -413,14 +479,22 @@ int main(int argc, char** argv)
     else
     {
       std::printf("usage: flowcenterline-benchmark [--aorta SURFACE | --no-aorta] [--pipes N1,N2,...] [--phantoms A,B,...]\n"
-                  "  [--solver coupled|simple] [--reynolds RE] [--tolerance T] [--cells-across C] [--no-centerline] [--verbose] [--output-folder DIR | --no-write]\n"
+                  "  [--solver coupled|simple] [--reynolds RE] [--tolerance T] [--cells-across C]\n"
+                  "  [--size-field pressure|centerline] [--straight-cells-across C] [--no-centerline] [--verbose] [--output-folder DIR | --no-write]\n"
                   "Prints wall time and peak memory (VmHWM, reset between stages) per stage for the VMTK aorta\n"
                   "and generated straight pipes (R = 1 mm) of about N tetrahedra (default 1e4,1e5,1e6),\n"
                   "and the fitted exponent k of cost ~ N^k over the pipes; then the phantoms of `flowcenterline\n"
                   "phantom` (default all: straight,torus,helix,stenosis,y,trifurcation; --phantoms \"\" for none);\n"
                   "then the whole pipeline on the aorta Loop-subdivided N times (--fine-aorta, default 1,2; \"\" for\n"
                   "none; --keep-fine-surface meshes it as given) and on a labelmap of a branching tree with its\n"
-                  "ends found automatically (--no-tree).\n");
+                  "ends found automatically (--no-tree).\n"
+                  "With --peer PROGRAM (a centerline program taking SURFACE --inlet X,Y,Z --outlet X,Y,Z ... -o OUT):\n"
+                  "only the whole `flowcenterline extract` process (--flowcenterline PROGRAM, default the one built\n"
+                  "here; --extract-options \"...\" for more options) against PROGRAM on the same surface files and\n"
+                  "endpoints, alternating, --runs N times (default 3; a peer run over --peer-timeout S, default 300,\n"
+                  "is not repeated), on --cases A,B,... (default vmtk-aorta,helix-tube-300mm,s-tube-200mm,\n"
+                  "long-aorta,tree-12,y,stenosis; any phantom name too): medians of wall time and peak memory, and\n"
+                  "the ratios ours / peer.\n");
       return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;
     }
   }
@@ -431,6 +505,26 @@ int main(int argc, char** argv)
 
   try
   {
+    if (!options.Peer.empty())
+    {
+      if (options.PeerRun.Ours.empty())
+      {
+        throw fc::InputError("--peer needs --flowcenterline PROGRAM (no flowcenterline was built with this benchmark)");
+      }
+      options.PeerRun.Peer = options.Peer;
+      options.PeerRun.Folder = options.OutputFolder.empty() ? "/tmp/flowcenterline-benchmark" : options.OutputFolder;
+      std::vector<fcbench::BenchmarkShape> shapes;
+      for (const std::string& name : options.Cases)
+      {
+        if (name == "vmtk-aorta" && !std::ifstream(options.Aorta).good())
+        {
+          std::printf("vmtk-aorta skipped: %s not found\n", options.Aorta.c_str());
+          continue;
+        }
+        shapes.push_back(fcbench::MakeBenchmarkShape(name, options.Aorta));
+      }
+      return fcbench::ComparePeer(shapes, options.PeerRun) ? EXIT_SUCCESS : EXIT_FAILURE;
+    }
     if (!options.Aorta.empty() && std::ifstream(options.Aorta).good())
     {
       ReleaseFreedMemory();

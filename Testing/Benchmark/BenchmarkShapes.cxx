@@ -1,0 +1,241 @@
+#include "BenchmarkShapes.h"
+
+#include "BranchingPhantoms.h"
+#include "CappedSurface.h"
+#include "Errors.h"
+#include "NamedPhantoms.h"
+#include "SurfaceReader.h"
+#include "SweptTube.h"
+#include "TubePhantoms.h"
+
+#include <Eigen/Geometry>
+#include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkDataArray.h>
+#include <vtkDecimatePro.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkTriangleFilter.h>
+
+#include <cmath>
+
+namespace fcbench {
+
+namespace {
+
+// The wall of a phantom without its flat caps: an open surface as scanners
+// and modelling tools give, endpoints at the cap centres.
+vtkSmartPointer<vtkPolyData> OpenWall(const fc::Phantom& phantom)
+{
+  vtkPolyData* capped = phantom.Capped.Surface;
+  vtkDataArray* tags = capped->GetCellData()->GetArray(fc::BoundaryIdArrayName);
+  vtkNew<vtkPolyData> wall;
+  wall->SetPoints(capped->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < capped->GetNumberOfCells(); ++c)
+  {
+    if (static_cast<int>(tags->GetTuple1(c)) == fc::WallId)
+    {
+      capped->GetCellPoints(c, ids);
+      polys->InsertNextCell(ids);
+    }
+  }
+  wall->SetPolys(polys);
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(wall);
+  clean->Update();
+  vtkSmartPointer<vtkPolyData> result = clean->GetOutput();
+  return result;
+}
+
+std::vector<Eigen::Vector3d> CapCenters(const fc::Phantom& phantom)
+{
+  std::vector<Eigen::Vector3d> centers;
+  for (const fc::Boundary& boundary : phantom.Capped.Boundaries)
+  {
+    centers.push_back(boundary.Center);
+  }
+  return centers;
+}
+
+// An open tube 200 mm long, R 2 mm, bending in an S in the xz-plane (two
+// opposite arcs of bend radius 60 mm): length / radius 100.
+fc::Phantom MakeSTube()
+{
+  const double radius = 2, bend = 60, arc = 100; // two arcs of 100 mm
+  fc::SweepPath path;
+  path.Length = 2 * arc;
+  path.NominalRadius = radius;
+  const double phi = arc / bend;
+  const Eigen::Vector3d middle(bend * (1 - std::cos(phi)), 0, bend * std::sin(phi));
+  const Eigen::Vector3d middleTangent(std::sin(phi), 0, std::cos(phi));
+  path.Position = [=](double s) -> Eigen::Vector3d {
+    if (s <= arc)
+    {
+      const double a = s / bend;
+      return Eigen::Vector3d(bend * (1 - std::cos(a)), 0, bend * std::sin(a));
+    }
+    // Second arc, curving back: centre on the other side of the tangent.
+    const double a = (s - arc) / bend;
+    const Eigen::Vector3d normal(-middleTangent.z(), 0, middleTangent.x()); // left of the tangent
+    const Eigen::Vector3d centre = middle + bend * normal;
+    return centre - bend * (std::cos(a) * normal) + bend * std::sin(a) * middleTangent;
+  };
+  path.Tangent = [=](double s) -> Eigen::Vector3d {
+    if (s <= arc)
+    {
+      const double a = s / bend;
+      return Eigen::Vector3d(std::sin(a), 0, std::cos(a));
+    }
+    const double a = (s - arc) / bend;
+    const Eigen::Vector3d normal(-middleTangent.z(), 0, middleTangent.x());
+    return std::sin(a) * normal + std::cos(a) * middleTangent;
+  };
+  path.Radius = [radius](double) { return radius; };
+  path.InitialNormal = Eigen::Vector3d::UnitY();
+  return fc::SweepTube("S tube", path, 32);
+}
+
+// A long abdominal aorta with iliac branches: a trunk of 250 mm curving in
+// the sagittal plane, R 12.5 -> 9 mm, then two iliacs of 90 mm, R 6 -> 4.5 mm.
+fc::Phantom MakeLongAorta()
+{
+  std::vector<fc::BranchSegment> segments;
+  const int trunkSegments = 10;
+  const double trunkLength = 250, bend = 300;
+  auto trunkPoint = [&](double s) {
+    const double a = s / bend;
+    return Eigen::Vector3d(0, bend * (1 - std::cos(a)), -bend * std::sin(a));
+  };
+  for (int i = 0; i < trunkSegments; ++i)
+  {
+    const double s0 = trunkLength * i / trunkSegments, s1 = trunkLength * (i + 1) / trunkSegments;
+    segments.push_back({ trunkPoint(s0), trunkPoint(s1), 12.5 - 3.5 * (i + 0.5) / trunkSegments });
+  }
+  const Eigen::Vector3d fork = trunkPoint(trunkLength);
+  const Eigen::Vector3d down = (trunkPoint(trunkLength) - trunkPoint(trunkLength - 1)).normalized();
+  for (int side : { -1, 1 })
+  {
+    const double angle = 25 * M_PI / 180;
+    const Eigen::Vector3d direction = (std::cos(angle) * down + side * std::sin(angle) * Eigen::Vector3d::UnitX()).normalized();
+    // The iliacs bend back toward the trunk's direction half way.
+    const Eigen::Vector3d knee = fork + 45 * direction;
+    const Eigen::Vector3d end = knee + 45 * (0.6 * direction + 0.4 * down).normalized();
+    segments.push_back({ fork, knee, 6.0 });
+    segments.push_back({ knee, end, 4.8 });
+  }
+  return fc::MakeBranchingPhantom("long aorta", segments, 3.0, 48);
+}
+
+// Trunk -> 2 -> 4 -> 12 outlets (the last level trifurcates).
+fc::Phantom MakeTwelveOutletTree()
+{
+  std::vector<fc::BranchSegment> segments;
+  segments.push_back({ Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 25), 3.0 });
+  struct Tip { Eigen::Vector3d Point, Direction; };
+  std::vector<Tip> tips = { { segments[0].End, Eigen::Vector3d::UnitZ() } };
+  const std::vector<int> children = { 2, 2, 3 };
+  const std::vector<double> radii = { 2.4, 1.9, 1.5 }, lengths = { 22, 18, 14 };
+  for (size_t level = 0; level < children.size(); ++level)
+  {
+    std::vector<Tip> next;
+    for (size_t t = 0; t < tips.size(); ++t)
+    {
+      // Spread the children in the plane across the parent's direction,
+      // alternating the plane by level so that branches do not collide.
+      const Eigen::Vector3d across = (level % 2 == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+      const Eigen::Vector3d side = (across - across.dot(tips[t].Direction) * tips[t].Direction).normalized();
+      const Eigen::Vector3d other = tips[t].Direction.cross(side);
+      for (int c = 0; c < children[level]; ++c)
+      {
+        const double azimuth = children[level] == 2 ? (c == 0 ? 0 : M_PI) : 2 * M_PI * c / 3;
+        const double tilt = 35 * M_PI / 180;
+        const Eigen::Vector3d direction = (std::cos(tilt) * tips[t].Direction +
+          std::sin(tilt) * (std::cos(azimuth) * side + std::sin(azimuth) * other)).normalized();
+        const Eigen::Vector3d end = tips[t].Point + lengths[level] * direction;
+        segments.push_back({ tips[t].Point, end, radii[level] });
+        next.push_back({ end, direction });
+      }
+    }
+    tips = next;
+  }
+  return fc::MakeBranchingPhantom("tree of 12 outlets", segments, 0.45, 32);
+}
+
+vtkSmartPointer<vtkPolyData> Decimated(vtkPolyData* surface, vtkIdType targetTriangles)
+{
+  const double reduction = 1.0 - double(targetTriangles) / std::max<vtkIdType>(1, surface->GetNumberOfPolys());
+  if (reduction <= 0)
+  {
+    return surface;
+  }
+  vtkNew<vtkDecimatePro> decimate;
+  decimate->SetInputData(surface);
+  decimate->SetTargetReduction(reduction);
+  decimate->PreserveTopologyOn();
+  decimate->BoundaryVertexDeletionOff();
+  decimate->SplittingOff();
+  decimate->Update();
+  vtkSmartPointer<vtkPolyData> result = decimate->GetOutput();
+  return result;
+}
+
+} // namespace
+
+std::vector<std::string> BenchmarkShapeNames()
+{
+  return { "vmtk-aorta", "helix-tube-300mm", "s-tube-200mm", "long-aorta", "tree-12", "y", "stenosis" };
+}
+
+BenchmarkShape MakeBenchmarkShape(const std::string& name, const std::string& aortaPath)
+{
+  BenchmarkShape shape;
+  shape.Name = name;
+  if (name == "vmtk-aorta")
+  {
+    shape.Description = "VMTK's aorta (shared data)";
+    shape.Surface = fc::ReadSurface(aortaPath);
+    shape.Endpoints = { { 221.48, 181.08, 22.50 }, { 235.55, 98.44, 30.27 }, { 209.18, 100.82, 33.00 } };
+  }
+  else if (name == "helix-tube-300mm")
+  {
+    // R 3 mm on a helix of radius 20 mm, pitch 100 mm: 300 mm long, flat caps.
+    const double speed = std::sqrt(20.0 * 20.0 + std::pow(100 / (2 * M_PI), 2));
+    const fc::Phantom phantom = fc::MakeHelixTube(3.0, 20.0, 100.0, 300 / (2 * M_PI * speed), 40);
+    shape.Description = "curving tube 300 mm x R 3 mm, capped";
+    shape.Surface = phantom.ClosedSurface;
+    shape.Endpoints = phantom.Endpoints;
+  }
+  else if (name == "s-tube-200mm")
+  {
+    const fc::Phantom phantom = MakeSTube();
+    shape.Description = "S-shaped tube 200 mm x R 2 mm, open ends";
+    shape.Surface = OpenWall(phantom);
+    shape.Endpoints = CapCenters(phantom);
+  }
+  else if (name == "long-aorta")
+  {
+    const fc::Phantom phantom = MakeLongAorta();
+    shape.Description = "aorta 250 mm + iliacs 90 mm, R 12.5-4.8 mm, open ends, decimated";
+    shape.Surface = Decimated(OpenWall(phantom), 15000);
+    shape.Endpoints = CapCenters(phantom);
+  }
+  else if (name == "tree-12")
+  {
+    const fc::Phantom phantom = MakeTwelveOutletTree();
+    shape.Description = "tree of 12 outlets, R 3-1.5 mm, capped";
+    shape.Surface = phantom.ClosedSurface;
+    shape.Endpoints = phantom.Endpoints;
+  }
+  else
+  {
+    const fc::Phantom phantom = fc::MakeNamedPhantom(name);
+    shape.Description = "phantom '" + name + "', capped";
+    shape.Surface = phantom.ClosedSurface;
+    shape.Endpoints = phantom.Endpoints;
+  }
+  return shape;
+}
+
+} // namespace fcbench
