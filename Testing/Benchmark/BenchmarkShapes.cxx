@@ -15,6 +15,7 @@
 #include <vtkDecimatePro.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkTriangleFilter.h>
 
 #include <cmath>
@@ -128,41 +129,43 @@ fc::Phantom MakeLongAorta()
   return fc::MakeBranchingPhantom("long aorta", segments, 3.0, 48);
 }
 
-// Trunk -> 2 -> 4 -> 12 outlets (the last level trifurcates).
+// A trunk of R 3 mm, 120 mm long, with eleven side branches of R 1.5 mm and
+// 20 mm every 10 mm, square to the trunk (an end plane off the square meets
+// the trunk), turning by the golden angle from one to the next: twelve outlets.
 fc::Phantom MakeTwelveOutletTree()
 {
   std::vector<fc::BranchSegment> segments;
-  segments.push_back({ Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 25), 3.0 });
-  struct Tip { Eigen::Vector3d Point, Direction; };
-  std::vector<Tip> tips = { { segments[0].End, Eigen::Vector3d::UnitZ() } };
-  const std::vector<int> children = { 2, 2, 3 };
-  const std::vector<double> radii = { 2.4, 1.9, 1.5 }, lengths = { 22, 18, 14 };
-  for (size_t level = 0; level < children.size(); ++level)
+  const double step = 10;
+  const int sides = 11;
+  for (int i = 0; i <= sides; ++i)
   {
-    std::vector<Tip> next;
-    for (size_t t = 0; t < tips.size(); ++t)
-    {
-      // Spread the children in the plane across the parent's direction,
-      // alternating the plane by level so that branches do not collide.
-      const Eigen::Vector3d across = (level % 2 == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
-      const Eigen::Vector3d side = (across - across.dot(tips[t].Direction) * tips[t].Direction).normalized();
-      const Eigen::Vector3d other = tips[t].Direction.cross(side);
-      for (int c = 0; c < children[level]; ++c)
-      {
-        const double azimuth = children[level] == 2 ? (c == 0 ? 0 : M_PI) : 2 * M_PI * c / 3;
-        const double tilt = 35 * M_PI / 180;
-        const Eigen::Vector3d direction = (std::cos(tilt) * tips[t].Direction +
-          std::sin(tilt) * (std::cos(azimuth) * side + std::sin(azimuth) * other)).normalized();
-        const Eigen::Vector3d end = tips[t].Point + lengths[level] * direction;
-        segments.push_back({ tips[t].Point, end, radii[level] });
-        next.push_back({ end, direction });
-      }
-    }
-    tips = next;
+    segments.push_back({ Eigen::Vector3d(0, 0, step * i), Eigen::Vector3d(0, 0, step * (i + 1)), 3.0 });
+  }
+  for (int i = 0; i < sides; ++i)
+  {
+    const double azimuth = i * 137.5 * M_PI / 180, tilt = 90 * M_PI / 180;
+    const Eigen::Vector3d direction(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
+    const Eigen::Vector3d start(0, 0, step * (i + 1));
+    segments.push_back({ start, start + 20 * direction, 1.5 });
   }
   return fc::MakeBranchingPhantom("tree of 12 outlets", segments, 0.45, 32);
 }
 
+// Quadric decimation, volume preserving: keeps a closed surface manifold
+// (DecimatePro left an edge of three triangles on the tree).
+vtkSmartPointer<vtkPolyData> DecimatedClosed(vtkPolyData* surface, vtkIdType targetTriangles)
+{
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputData(surface);
+  decimate->SetTargetReduction(1.0 - double(targetTriangles) / std::max<vtkIdType>(1, surface->GetNumberOfPolys()));
+  decimate->VolumePreservationOn();
+  decimate->Update();
+  vtkSmartPointer<vtkPolyData> result = decimate->GetOutput();
+  return result;
+}
+
+// DecimatePro with its boundary kept: an open surface's rims stay where the
+// endpoints are.
 vtkSmartPointer<vtkPolyData> Decimated(vtkPolyData* surface, vtkIdType targetTriangles)
 {
   const double reduction = 1.0 - double(targetTriangles) / std::max<vtkIdType>(1, surface->GetNumberOfPolys());
@@ -224,8 +227,8 @@ BenchmarkShape MakeBenchmarkShape(const std::string& name, const std::string& ao
   else if (name == "tree-12")
   {
     const fc::Phantom phantom = MakeTwelveOutletTree();
-    shape.Description = "tree of 12 outlets, R 3-1.5 mm, capped";
-    shape.Surface = phantom.ClosedSurface;
+    shape.Description = "trunk R 3 mm with 11 side branches R 1.5 mm, capped, decimated";
+    shape.Surface = DecimatedClosed(phantom.ClosedSurface, 20000);
     shape.Endpoints = phantom.Endpoints;
   }
   else

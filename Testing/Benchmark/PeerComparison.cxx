@@ -155,6 +155,15 @@ bool ComparePeer(const std::vector<BenchmarkShape>& shapes, const PeerOptions& o
     std::vector<double> ourSeconds, ourMegabytes, peerSeconds, peerMegabytes;
     std::printf("\n%s: %s, %lld triangles, %zu outlets\n", shape.Name.c_str(), shape.Description.c_str(),
       row.Triangles, row.Outlets);
+    for (const auto* command : { &ours, &peer })
+    {
+      std::string line;
+      for (const std::string& arg : *command)
+      {
+        line += (line.empty() ? "" : " ") + arg;
+      }
+      std::printf("  %s: %s\n", command == &ours ? "ours" : "peer", line.c_str());
+    }
     std::fflush(stdout);
     bool peerGaveUp = false;
     for (int run = 0; run < options.Runs; ++run)
