@@ -90,8 +90,8 @@ const char* SharedOptionsHelp()
                            (all selected: the first is the inlet); LPS or RAS as the file says
   --auto-endpoints         find the vessel ends of a closed surface or labelmap (widest = inlet
                            unless --inlet is given); writes them to endpoints.mrk.json for review
-  --cap-ids ID,ID,...      ModelFaceID values of the caps, inlet first (default: every face but
-                           the wall, widest = inlet)
+  --cap-ids ID,ID,...      ModelFaceID values of the caps, inlet first (default: the faces shaped
+                           like flat caps, widest = inlet; every other face is wall)
   With no endpoints, a surface with open ends uses each rim (widest = inlet).
 
 Labelmap input (NRRD, NIfTI .nii/.nii.gz, MetaImage .mha/.mhd, Slicer .seg.nrrd):

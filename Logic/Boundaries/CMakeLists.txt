@@ -1,6 +1,7 @@
 add_library(FlowCenterlineBoundaries STATIC
   BoundaryCutter.cxx
   CapTriangulator.cxx
+  ModelFaces.cxx
   PlaneCut.cxx
   RimCleanup.cxx
   TriangleMesh.cxx

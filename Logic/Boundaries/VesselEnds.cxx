@@ -1,5 +1,6 @@
 #include "VesselEnds.h"
 #include "Errors.h"
+#include "ModelFaces.h"
 #include "SurfaceCheck.h"
 #include "TriangleMesh.h"
 
@@ -327,6 +328,63 @@ std::vector<int> ModelFaceIds(vtkPolyData* surface)
   return std::vector<int>(ids.begin(), ids.end());
 }
 
+namespace {
+
+VesselEnd CapEnd(const ModelFace& face)
+{
+  VesselEnd cap;
+  cap.FaceId = face.Id;
+  cap.Center = face.Center;
+  cap.Point = face.Center;
+  cap.Radius = face.Radius;
+  return cap;
+}
+
+// The surface without the faces in removed (their rims open), no cell data:
+// the wall faces that stay become one wall.
+vtkSmartPointer<vtkPolyData> WithoutFaces(vtkPolyData* surface, const std::set<int>& removed)
+{
+  vtkDataArray* faces = FaceIdArray(surface);
+  vtkNew<vtkIdList> ids;
+  vtkNew<vtkCellArray> kept;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    if (!removed.count(static_cast<int>(faces->GetComponent(c, 0))))
+    {
+      surface->GetCellPoints(c, ids);
+      kept->InsertNextCell(ids);
+    }
+  }
+  auto open = vtkSmartPointer<vtkPolyData>::New();
+  open->SetPoints(surface->GetPoints());
+  open->SetPolys(kept);
+  return open;
+}
+
+std::string ListFaces(const std::vector<ModelFace>& faces)
+{
+  std::string text;
+  for (const ModelFace& face : faces)
+  {
+    text += (text.empty() ? "" : ", ") + face.Describe();
+  }
+  return text;
+}
+
+const ModelFace* FindFace(const std::vector<ModelFace>& faces, int id)
+{
+  for (const ModelFace& face : faces)
+  {
+    if (face.Id == id)
+    {
+      return &face;
+    }
+  }
+  return nullptr;
+}
+
+} // namespace
+
 vtkSmartPointer<vtkPolyData> RemoveCapFaces(vtkPolyData* surface, const std::vector<int>& capIds,
   std::vector<VesselEnd>& caps, const std::string& what)
 {
@@ -335,58 +393,37 @@ vtkSmartPointer<vtkPolyData> RemoveCapFaces(vtkPolyData* surface, const std::vec
   {
     throw InputError(what + ": --cap-ids needs a cell array ModelFaceID on the surface, and it has none");
   }
-  const std::vector<int> present = ModelFaceIds(surface);
+  const std::vector<ModelFace> described = ClassifyModelFaces(surface);
   std::string presentText;
-  for (int id : present)
+  for (const ModelFace& face : described)
   {
-    presentText += (presentText.empty() ? "" : ", ") + std::to_string(id);
-  }
-  // Area and area centroid of every face.
-  std::map<int, double> faceArea;
-  std::map<int, Eigen::Vector3d> faceMoment;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-  {
-    surface->GetCellPoints(c, ids);
-    if (ids->GetNumberOfIds() != 3)
-    {
-      continue;
-    }
-    double p[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      surface->GetPoint(ids->GetId(k), p[k]);
-    }
-    const Eigen::Vector3d a(p[0][0], p[0][1], p[0][2]), b(p[1][0], p[1][1], p[1][2]), d(p[2][0], p[2][1], p[2][2]);
-    const double area = 0.5 * (b - a).cross(d - a).norm();
-    const int face = static_cast<int>(faces->GetComponent(c, 0));
-    faceArea[face] += area;
-    if (!faceMoment.count(face))
-    {
-      faceMoment[face] = Eigen::Vector3d::Zero();
-    }
-    faceMoment[face] += area * (a + b + d) / 3.0;
+    presentText += (presentText.empty() ? "" : ", ") + std::to_string(face.Id);
   }
   std::vector<int> chosen = capIds;
   if (chosen.empty())
   {
-    int wall = present.empty() ? 0 : present.front();
-    for (int id : present)
+    std::vector<ModelFace> flat;
+    for (const ModelFace& face : described)
     {
-      wall = faceArea[id] > faceArea[wall] ? id : wall;
-    }
-    for (int id : present)
-    {
-      if (id != wall)
+      if (face.IsCap)
       {
-        chosen.push_back(id);
+        flat.push_back(face);
       }
     }
-    std::stable_sort(chosen.begin(), chosen.end(), [&](int a, int b) { return faceArea[a] > faceArea[b]; });
+    std::stable_sort(flat.begin(), flat.end(), [](const ModelFace& a, const ModelFace& b) { return a.Area > b.Area; });
+    for (const ModelFace& face : flat)
+    {
+      chosen.push_back(face.Id);
+    }
+    if (chosen.size() < 2)
+    {
+      throw InputError(what + ": " + std::to_string(chosen.size()) + " of the ModelFaceID faces look like a flat cap (" +
+        ListFaces(described) + "); an inlet and at least one outlet are needed: name the caps with --cap-ids INLET,OUTLET,...");
+    }
   }
   for (int id : chosen)
   {
-    if (!std::binary_search(present.begin(), present.end(), id))
+    if (!FindFace(described, id))
     {
       throw InputError(what + ": cap id " + std::to_string(id) + " is not a ModelFaceID of the surface (it has " + presentText + ")");
     }
@@ -403,27 +440,56 @@ vtkSmartPointer<vtkPolyData> RemoveCapFaces(vtkPolyData* surface, const std::vec
   caps.clear();
   for (int id : chosen)
   {
-    VesselEnd cap;
-    cap.FaceId = id;
-    cap.Center = faceMoment[id] / std::max(faceArea[id], 1e-300);
-    cap.Point = cap.Center;
-    cap.Radius = std::sqrt(faceArea[id] / M_PI);
-    caps.push_back(cap);
+    caps.push_back(CapEnd(*FindFace(described, id)));
   }
-  const std::set<int> removed(chosen.begin(), chosen.end());
-  vtkNew<vtkCellArray> kept;
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  return WithoutFaces(surface, std::set<int>(chosen.begin(), chosen.end()));
+}
+
+vtkSmartPointer<vtkPolyData> RemoveCapFacesNear(vtkPolyData* surface, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<int>& capIds, std::vector<VesselEnd>& caps, const std::string& what)
+{
+  caps.clear();
+  const std::vector<ModelFace> described = ClassifyModelFaces(surface);
+  std::vector<const ModelFace*> candidates;
+  for (const ModelFace& face : described)
   {
-    if (!removed.count(static_cast<int>(faces->GetComponent(c, 0))))
+    const bool listed = std::find(capIds.begin(), capIds.end(), face.Id) != capIds.end();
+    if (capIds.empty() ? face.IsCap : listed)
     {
-      surface->GetCellPoints(c, ids);
-      kept->InsertNextCell(ids);
+      candidates.push_back(&face);
     }
   }
-  auto open = vtkSmartPointer<vtkPolyData>::New();
-  open->SetPoints(surface->GetPoints());
-  open->SetPolys(kept);
-  return open;
+  for (int id : capIds)
+  {
+    if (!FindFace(described, id))
+    {
+      throw InputError(what + ": cap id " + std::to_string(id) + " is not a ModelFaceID of the surface");
+    }
+  }
+  // Each point takes the cap whose centre it is nearest, within 1.5 cap
+  // radii (what the boundary cutter asks of a point on an open rim).
+  std::set<int> removed;
+  for (const Eigen::Vector3d& p : points)
+  {
+    const ModelFace* best = nullptr;
+    for (const ModelFace* face : candidates)
+    {
+      const double d = (p - face->Center).norm();
+      if (d <= 1.5 * face->Radius && (!best || d / face->Radius < (p - best->Center).norm() / best->Radius))
+      {
+        best = face;
+      }
+    }
+    if (best && removed.insert(best->Id).second)
+    {
+      caps.push_back(CapEnd(*best));
+    }
+  }
+  if (removed.empty())
+  {
+    return surface;
+  }
+  return WithoutFaces(surface, removed);
 }
 
 std::vector<Eigen::Vector3d> EndpointsFromEnds(const std::vector<VesselEnd>& ends, const std::optional<Eigen::Vector3d>& inlet)

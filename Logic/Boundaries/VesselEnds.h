@@ -33,13 +33,22 @@ std::vector<VesselEnd> FindOpenEnds(vtkPolyData* surface);
 std::vector<VesselEnd> FindClosedSurfaceEnds(vtkPolyData* surface, const Progress& progress = {});
 
 // Faces of a model that carries the cell array "ModelFaceID": the caps are
-// the faces in capIds (in that order), or, when capIds is empty, every face
-// but the one of largest area (the wall), widest first. Returns the surface
-// without the caps (their rims open) and the caps in `caps`. Throws
-// InputError naming what when an id is absent (listing the ids present) or
-// fewer than two caps result.
+// the faces in capIds (in that order), or, when capIds is empty, the faces
+// shaped like flat caps (ClassifyModelFaces: planar disks creased against the
+// wall), widest first; every other face is wall. Returns the surface without
+// the caps (their rims open, the wall faces merged into one wall) and the caps
+// in `caps`. Throws InputError naming what when an id is absent (listing the
+// ids present) or fewer than two caps result (describing every face).
 vtkSmartPointer<vtkPolyData> RemoveCapFaces(vtkPolyData* surface, const std::vector<int>& capIds,
   std::vector<VesselEnd>& caps, const std::string& what);
+
+// For endpoints given on a face-labelled model: each point within 1.5 cap
+// radii of a cap's centre (a face of capIds, or when it is empty a face shaped
+// like a cap) opens that cap. Returns the surface without those caps (the
+// input itself when no point is near a cap) and them in `caps`, in the order
+// of the points. Throws InputError when capIds names an absent face.
+vtkSmartPointer<vtkPolyData> RemoveCapFacesNear(vtkPolyData* surface, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<int>& capIds, std::vector<VesselEnd>& caps, const std::string& what);
 
 // The distinct ModelFaceID values of surface (empty without the array).
 std::vector<int> ModelFaceIds(vtkPolyData* surface);

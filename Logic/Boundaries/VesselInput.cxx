@@ -1,5 +1,7 @@
 #include "VesselInput.h"
 #include "Errors.h"
+#include "ModelFaces.h"
+#include "SurfaceComponents.h"
 #include "SurfaceReader.h"
 
 #include <cstdio>
@@ -26,6 +28,17 @@ void NoteEnds(VesselInput& input, const std::string& kind, bool inletGiven)
   if (!inletGiven)
   {
     input.Notes.push_back("inlet: the widest, " + Describe(input.DetectedEnds.front()) + " (give --inlet to choose another)");
+  }
+}
+
+// Drops the stray pieces beside the vessel (KeepVesselComponent), with a note.
+void KeepVesselPiece(VesselInput& input, const std::vector<Eigen::Vector3d>& points, const std::string& what)
+{
+  KeptComponent kept = KeepVesselComponent(input.Surface, points, what);
+  if (kept.Surface != input.Surface)
+  {
+    input.Surface = PrepareSurface(kept.Surface, what + " (stray pieces dropped)");
+    input.Notes.insert(input.Notes.end(), kept.Notes.begin(), kept.Notes.end());
   }
 }
 
@@ -84,43 +97,99 @@ VesselInput ResolveEndpoints(vtkSmartPointer<vtkPolyData> surface, const VesselI
   {
     throw InputError(what + ": outlets given without an inlet");
   }
+  const std::vector<int> faces = ModelFaceIds(surface);
   if (options.Inlet && !options.Outlets.empty())
   {
-    if (!options.CapIds.empty() || options.AutoEndpoints)
+    if (options.AutoEndpoints)
     {
-      input.Notes.push_back("the given inlet and outlets are used; --cap-ids / --auto-endpoints ignored");
+      input.Notes.push_back("the given inlet and outlets are used; --auto-endpoints ignored");
     }
     input.Endpoints.push_back(*options.Inlet);
     input.Endpoints.insert(input.Endpoints.end(), options.Outlets.begin(), options.Outlets.end());
+    if (!options.CapIds.empty() || faces.size() > 1)
+    {
+      // The caps the points are on open, so the cutter closes them flat
+      // where they were instead of cutting into the wall.
+      std::vector<VesselEnd> caps;
+      vtkSmartPointer<vtkPolyData> open = RemoveCapFacesNear(surface, input.Endpoints, options.CapIds, caps, what);
+      if (!caps.empty())
+      {
+        input.Surface = PrepareSurface(open, what + " (caps removed)");
+        std::string text = "the given points are on the cap faces ModelFaceID";
+        for (const VesselEnd& cap : caps)
+        {
+          text += " " + std::to_string(cap.FaceId);
+        }
+        input.Notes.push_back(text + ": those caps are replaced by flat caps at the same place; every other face is wall");
+      }
+    }
+    KeepVesselPiece(input, input.Endpoints, what);
     return input;
   }
 
-  const std::vector<int> faces = ModelFaceIds(surface);
-  if (!options.CapIds.empty() || faces.size() > 1)
+  if (faces.size() > 1 || !options.CapIds.empty())
   {
-    std::vector<VesselEnd> caps;
-    vtkSmartPointer<vtkPolyData> open = RemoveCapFaces(surface, options.CapIds, caps, what);
-    input.Surface = PrepareSurface(open, what + " (caps removed)");
-    input.DetectedEnds = caps;
-    input.EndpointsDetected = true;
-    input.Endpoints = EndpointsFromEnds(caps, options.Inlet);
-    std::string kind = "cap faces (ModelFaceID";
-    for (const VesselEnd& cap : caps)
+    const std::vector<ModelFace> described = ClassifyModelFaces(surface);
+    std::vector<const ModelFace*> flat;
+    for (const ModelFace& face : described)
     {
-      kind += " " + std::to_string(cap.FaceId);
+      if (face.IsCap)
+      {
+        flat.push_back(&face);
+      }
     }
-    input.Notes.push_back(kind + ")");
-    if (options.CapIds.empty() && !options.Inlet)
+    if (!options.CapIds.empty() || flat.size() >= 2)
     {
-      input.Notes.push_back("inlet: the widest cap, ModelFaceID " + std::to_string(caps.front().FaceId) + " (give --cap-ids INLET,OUTLET,... or --inlet to choose)");
+      std::vector<VesselEnd> caps;
+      vtkSmartPointer<vtkPolyData> open = RemoveCapFaces(surface, options.CapIds, caps, what);
+      input.Surface = PrepareSurface(open, what + " (caps removed)");
+      input.DetectedEnds = caps;
+      input.EndpointsDetected = true;
+      input.Endpoints = EndpointsFromEnds(caps, options.Inlet);
+      std::string capText, wallText;
+      for (const VesselEnd& cap : caps)
+      {
+        capText += " " + std::to_string(cap.FaceId);
+      }
+      for (const ModelFace& face : described)
+      {
+        bool isCap = false;
+        for (const VesselEnd& cap : caps)
+        {
+          isCap = isCap || cap.FaceId == face.Id;
+        }
+        wallText += isCap ? "" : " " + std::to_string(face.Id);
+      }
+      input.Notes.push_back("cap faces (ModelFaceID" + capText + ")" + (options.CapIds.empty() ? ", told from the wall by their flat disk shape" : "") +
+        "; wall: ModelFaceID" + wallText + (wallText.find(' ', 1) != std::string::npos ? " (merged into one wall)" : ""));
+      if (options.CapIds.empty() && !options.Inlet)
+      {
+        input.Notes.push_back("inlet: the widest cap, ModelFaceID " + std::to_string(caps.front().FaceId) + " (give --cap-ids INLET,OUTLET,... or --inlet to choose)");
+      }
+      else if (!options.Inlet)
+      {
+        input.Notes.push_back("inlet: the first cap listed, ModelFaceID " + std::to_string(caps.front().FaceId));
+      }
+      std::vector<Eigen::Vector3d> centers;
+      for (const VesselEnd& cap : caps)
+      {
+        centers.push_back(cap.Center);
+      }
+      KeepVesselPiece(input, centers, what);
+      return input;
     }
-    else if (!options.Inlet)
+    std::string list;
+    for (const ModelFace& face : described)
     {
-      input.Notes.push_back("inlet: the first cap listed, ModelFaceID " + std::to_string(caps.front().FaceId));
+      list += (list.empty() ? "" : ", ") + face.Describe();
     }
-    return input;
+    input.Notes.push_back("the ModelFaceID faces are not used: " + std::to_string(flat.size()) +
+      " of them look like a flat cap (" + list + "); give --cap-ids INLET,OUTLET,... to name the caps");
   }
 
+  // Without points, the largest piece; specks beside it are dropped.
+  KeepVesselPiece(input, {}, what);
+  surface = input.Surface;
   std::vector<VesselEnd> rims = FindOpenEnds(surface);
   if (!rims.empty())
   {
@@ -168,10 +237,22 @@ VesselInput ReadVesselInput(const std::string& path, const VesselInputOptions& o
     }
     return ResolveEndpoints(ReadSurface(path), options, path, progress);
   }
-  const BinaryLabelmap labelmap = ReadBinaryLabelmap(path, options.Labelmap);
-  LabelmapSurface extracted = ExtractLabelmapSurface(labelmap, options.LabelmapSurface, options.Inlet, progress);
-  const vtkSmartPointer<vtkPolyData> surface = PrepareSurface(extracted.Surface, path + " (labelmap surface)");
-  VesselInput input = ResolveEndpoints(surface, options, path, progress);
+  return LabelmapVesselInput(ReadBinaryLabelmap(path, options.Labelmap), options, path, progress);
+}
+
+VesselInput LabelmapVesselInput(const BinaryLabelmap& labelmap, const VesselInputOptions& options, const std::string& what,
+  const Progress& progress)
+{
+  // The piece the endpoints lie in (the inlet first); without them the largest.
+  std::vector<Eigen::Vector3d> endpoints;
+  if (options.Inlet)
+  {
+    endpoints.push_back(*options.Inlet);
+    endpoints.insert(endpoints.end(), options.Outlets.begin(), options.Outlets.end());
+  }
+  LabelmapSurface extracted = ExtractLabelmapSurface(labelmap, options.LabelmapSurface, endpoints, progress);
+  const vtkSmartPointer<vtkPolyData> surface = PrepareSurface(extracted.Surface, what + " (labelmap surface)");
+  VesselInput input = ResolveEndpoints(surface, options, what, progress);
   input.FromLabelmap = true;
   input.Notes.insert(input.Notes.begin(), extracted.Notes.begin(), extracted.Notes.end());
   return input;

@@ -53,13 +53,22 @@ void SetEndpointsFromMarkedPoints(const std::vector<MarkedPoint>& points, Vessel
 // as a surface (ReadSurface). Then ResolveEndpoints.
 VesselInput ReadVesselInput(const std::string& path, const VesselInputOptions& options, const Progress& progress = {});
 
+// The lumen surface of a labelmap (ExtractLabelmapSurface: the piece the
+// endpoints lie in, or the largest), then ResolveEndpoints; the labelmap's
+// notes come first.
+VesselInput LabelmapVesselInput(const BinaryLabelmap& labelmap, const VesselInputOptions& options, const std::string& what,
+  const Progress& progress = {});
+
 // Endpoints for a prepared surface, in this order of precedence: the given
-// inlet and outlets; ModelFaceID caps (--cap-ids, or every face but the wall
-// when the model has several faces); open rims (widest = inlet unless an
-// inlet is given); with AutoEndpoints, the tips of a closed surface. Throws
-// InputError naming what when a closed surface has no endpoints and no
-// --auto-endpoints, when outlets are given without an inlet, or when fewer
-// than two ends are found.
+// inlet and outlets (on a ModelFaceID model, the caps they are near open);
+// ModelFaceID caps (--cap-ids, or the faces shaped like flat caps when the
+// model has several faces); open rims (widest = inlet unless an inlet is
+// given); with AutoEndpoints, the tips of a closed surface. Small stray
+// pieces beside the vessel are dropped with a note (KeepVesselComponent: the
+// piece the endpoints are on, else the largest). Throws InputError naming
+// what when a closed surface has no endpoints and no --auto-endpoints, when
+// two large pieces leave the vessel unsure, when outlets are given without an
+// inlet, or when fewer than two ends are found.
 VesselInput ResolveEndpoints(vtkSmartPointer<vtkPolyData> surface, const VesselInputOptions& options,
   const std::string& what, const Progress& progress = {});
 

@@ -32,10 +32,18 @@ struct LabelmapSurface {
 
 // keepNear: a point (physical) inside or near the piece to keep, e.g. the
 // inlet; without it the largest 6-connected piece is kept (with a note when
-// there are several). Throws InputError when the mask is empty or keepNear is
-// farther than 3 voxels from every lumen voxel.
+// there are several; 6-connected, so that the piece kept is the piece the
+// surface extraction closes). Holes enclosed in the piece are filled, and
+// blobs hanging on it by a bridge one or two voxels thick dropped, with a
+// note. Throws InputError when the mask is empty or keepNear is farther than
+// 3 voxels from every lumen voxel.
 LabelmapSurface ExtractLabelmapSurface(const BinaryLabelmap& labelmap, const LabelmapSurfaceParameters& parameters,
   const std::optional<Eigen::Vector3d>& keepNear = std::nullopt, const Progress& progress = {});
+
+// The same with every endpoint (inlet first): the piece that most endpoints
+// lie in (within 3 voxels) is kept; the inlet must lie in one.
+LabelmapSurface ExtractLabelmapSurface(const BinaryLabelmap& labelmap, const LabelmapSurfaceParameters& parameters,
+  const std::vector<Eigen::Vector3d>& keepNear, const Progress& progress = {});
 
 // 6-connected pieces of the mask: piece index per voxel (-1 outside) and the
 // voxel count of each piece.

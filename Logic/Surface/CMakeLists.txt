@@ -1,6 +1,7 @@
 add_library(FlowCenterlineSurface STATIC
   SurfaceReader.cxx
   SurfaceCheck.cxx
+  SurfaceComponents.cxx
 )
 target_include_directories(FlowCenterlineSurface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineSurface

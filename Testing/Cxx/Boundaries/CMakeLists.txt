@@ -9,7 +9,7 @@ flowcenterline_add_test(BoundaryCutterAortaTest SOURCES BoundaryCutterAortaTest.
 # Inputs without clicked endpoints: open rims, ModelFaceID caps, vessel tips,
 # labelmaps; end to end through the pipeline.
 flowcenterline_add_test(VesselEndsTest SOURCES VesselEndsTest.cxx
-  LIBRARIES ${libraries} FlowCenterlinePhantoms FlowCenterlineOutput)
+  LIBRARIES ${libraries} FlowCenterlinePhantoms FlowCenterlineOutput VTK::FiltersSources)
 flowcenterline_add_test(AortaInputsTest SOURCES AortaInputsTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(AortaSegmentationPipelineTest SOURCES AortaSegmentationPipelineTest.cxx
   LIBRARIES FlowCenterlinePipeline)

@@ -5,12 +5,16 @@
 #include "CappedSurface.h"
 #include "Errors.h"
 #include "Markups.h"
+#include "ModelFaces.h"
+#include "Pipeline/InputPhantoms.h"
 #include "SurfaceReader.h"
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 #include "VesselEnds.h"
 #include "VesselInput.h"
+#include "SurfaceCheck.h"
 
+#include <vtkAppendPolyData.h>
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -82,7 +86,7 @@ int main()
     FC_CHECK_NEAR(ends.front().Radius, phantom->NominalRadius, 0.2 * phantom->NominalRadius);
   }
 
-  // ModelFaceID caps: every face but the wall, widest first; or as listed.
+  // ModelFaceID caps: the faces shaped like flat caps, widest first; or as listed.
   const vtkSmartPointer<vtkPolyData> labelled = WithModelFaceIds(tri);
   FC_CHECK(fc::ModelFaceIds(labelled).size() == 5);
   std::vector<fc::VesselEnd> caps;
@@ -96,6 +100,104 @@ int main()
   FC_CHECK_THROWS(fc::RemoveCapFaces(labelled, { 2 }, caps, "phantom"), fc::InputError);     // one cap
   FC_CHECK_THROWS(fc::RemoveCapFaces(labelled, { 2, 2 }, caps, "phantom"), fc::InputError);  // twice
   FC_CHECK_THROWS(fc::RemoveCapFaces(y.ClosedSurface, { 2, 3 }, caps, "phantom"), fc::InputError); // no ModelFaceID
+
+  // Several wall faces, one per vessel as SimVascular writes them, ids out of
+  // order, and two more wall faces smaller than every cap (a ring by the
+  // inlet, a patch on the trunk): the caps are told by their shape.
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 9, 1, 5, 3 };
+  layout.WallIds = { 7, 2, 11, 4 };
+  layout.RingId = 6;
+  layout.PatchId = 8;
+  const vtkSmartPointer<vtkPolyData> walls = fctest::WithModelFaces(tri, layout);
+  FC_CHECK(fc::ModelFaceIds(walls).size() == 10);
+  double smallestCap = 1e300, largestSmallWall = 0; // the patch's area
+  for (const fc::ModelFace& face : fc::ClassifyModelFaces(walls))
+  {
+    std::printf("%s\n", face.Describe().c_str());
+    const bool cap = std::find(layout.CapIds.begin(), layout.CapIds.end(), face.Id) != layout.CapIds.end();
+    FC_CHECK(face.IsCap == cap);
+    smallestCap = cap ? std::min(smallestCap, face.Area) : smallestCap;
+    largestSmallWall = face.Id == layout.PatchId ? face.Area : largestSmallWall;
+  }
+  FC_CHECK(largestSmallWall > 0 && largestSmallWall < smallestCap); // no rule by size tells these caps
+  const vtkSmartPointer<vtkPolyData> wallsOpen = fc::RemoveCapFaces(walls, {}, caps, "phantom");
+  FC_CHECK(caps.size() == 4 && caps.front().FaceId == 9);
+  FC_CHECK(MatchesEnds(caps, tri));
+  FC_CHECK(fc::FindOpenEnds(wallsOpen).size() == 4);
+  fc::VesselInputOptions noPoints;
+  const fc::VesselInput fromWalls = fc::ResolveEndpoints(walls, noPoints, "five walls");
+  FC_CHECK(fromWalls.Endpoints.size() == 4 && (fromWalls.Endpoints[0] - tri.Endpoints[0]).norm() < 0.05);
+  FC_CHECK(fc::ModelFaceIds(fromWalls.Surface).empty()); // one wall
+  bool named = false;
+  for (const std::string& note : fromWalls.Notes)
+  {
+    std::printf("note: %s\n", note.c_str());
+    named = named || note.find("wall: ModelFaceID 2 4 6 7 8 11 (merged into one wall)") != std::string::npos;
+  }
+  FC_CHECK(named);
+  // The Y with one wall face per vessel.
+  fctest::ModelFaceLayout yLayout;
+  yLayout.CapIds = { 4, 2, 6 };
+  yLayout.WallIds = { 3, 1, 5 };
+  const fc::VesselInput yWalls = fc::ResolveEndpoints(fctest::WithModelFaces(y, yLayout), noPoints, "Y walls");
+  FC_CHECK(yWalls.Endpoints.size() == 3 && (yWalls.Endpoints[0] - y.Endpoints[0]).norm() < 0.05);
+  FC_CHECK(fc::FindOpenEnds(yWalls.Surface).size() == 3);
+  // Points given on the model: the caps they are on open, the others stay.
+  fc::VesselInputOptions onCaps;
+  onCaps.Inlet = tri.Endpoints[0];
+  onCaps.Outlets = { tri.Endpoints[1], tri.Endpoints[3] };
+  const fc::VesselInput givenOnWalls = fc::ResolveEndpoints(walls, onCaps, "five walls");
+  FC_CHECK(givenOnWalls.Endpoints.size() == 3 && givenOnWalls.Endpoints[0] == tri.Endpoints[0]);
+  FC_CHECK(fc::FindOpenEnds(givenOnWalls.Surface).size() == 3);
+  FC_CHECK(!givenOnWalls.Notes.empty() && givenOnWalls.Notes.back().find("ModelFaceID 9 1 3") != std::string::npos);
+  // Faces that are no caps (the cap triangles given a wall id): not used, with
+  // a note; a closed surface then needs points or --auto-endpoints.
+  fctest::ModelFaceLayout noCaps;
+  noCaps.CapIds = { 7, 2, 2 };
+  noCaps.WallIds = { 7, 2, 4 };
+  const vtkSmartPointer<vtkPolyData> uncapped = fctest::WithModelFaces(y, noCaps);
+  FC_CHECK_THROWS(fc::RemoveCapFaces(uncapped, {}, caps, "no caps"), fc::InputError);
+  FC_CHECK_THROWS(fc::ResolveEndpoints(uncapped, noPoints, "no caps"), fc::InputError);
+  fc::VesselInputOptions automaticNoCaps;
+  automaticNoCaps.AutoEndpoints = true;
+  const fc::VesselInput tips = fc::ResolveEndpoints(uncapped, automaticNoCaps, "no caps");
+  FC_CHECK(tips.Endpoints.size() == 3 && tips.Notes.front().find("not used") != std::string::npos);
+
+  // Stray pieces beside a surface: dropped with a note, whether the points
+  // are given or not; two comparable pieces without points: an error.
+  const vtkSmartPointer<vtkPolyData> strays = fctest::WithStrayPieces(y, 6, 3);
+  const fc::VesselInput withoutStrays = fc::ResolveEndpoints(strays, automaticNoCaps, "strays");
+  FC_CHECK(withoutStrays.Endpoints.size() == 3 && fc::AnalyseSurface(withoutStrays.Surface).NumberOfComponents == 1);
+  FC_CHECK(withoutStrays.Notes.front().find("the surface has 8 separate components") != std::string::npos);
+  std::printf("note: %s\n", withoutStrays.Notes.front().c_str());
+  fc::VesselInputOptions yPoints;
+  yPoints.Inlet = y.Endpoints[0];
+  yPoints.Outlets = { y.Endpoints[1], y.Endpoints[2] };
+  const fc::VesselInput strayPoints = fc::ResolveEndpoints(strays, yPoints, "strays");
+  FC_CHECK(fc::AnalyseSurface(strayPoints.Surface).NumberOfComponents == 1 && strayPoints.Notes.size() == 1);
+  vtkNew<vtkTransform> aside;
+  aside->Translate(20, 0, 0);
+  vtkNew<vtkTransformPolyDataFilter> moved;
+  moved->SetInputData(y.ClosedSurface);
+  moved->SetTransform(aside);
+  vtkNew<vtkAppendPolyData> twoY;
+  twoY->AddInputData(y.ClosedSurface);
+  twoY->AddInputConnection(moved->GetOutputPort());
+  twoY->Update();
+  const vtkSmartPointer<vtkPolyData> pair = fc::PrepareSurface(twoY->GetOutput(), "two Y");
+  FC_CHECK_THROWS(fc::ResolveEndpoints(pair, automaticNoCaps, "two Y"), fc::InputError);
+  try
+  {
+    fc::ResolveEndpoints(pair, automaticNoCaps, "two Y");
+  }
+  catch (const fc::InputError& error)
+  {
+    std::printf("two Y: %s\n", error.what());
+    FC_CHECK(std::string(error.what()).find("2 separate components, two of them large") != std::string::npos);
+  }
+  FC_CHECK_THROWS(fc::ResolveEndpoints(pair, yPoints, "two Y"), fc::InputError); // even with points on one
+
 
   // ResolveEndpoints in each case.
   fc::VesselInputOptions none;

@@ -21,3 +21,17 @@ endforeach()
 
 flowcenterline_add_test(PipelineAortaTest SOURCES PipelineAortaTest.cxx LIBRARIES FlowCenterlinePipeline)
 flowcenterline_add_test(PipelineTablesTest SOURCES PipelineTablesTest.cxx LIBRARIES FlowCenterlinePipeline)
+
+# Issue 13 (items 3, 4): ModelFaceID models with several wall faces, labelmaps
+# and surfaces that fall into pieces, each with no extra flags.
+foreach(input modelfaces-one-wall modelfaces-walls modelfaces-walls-given surface-strays
+    labelmap-specks labelmap-diagonal labelmap-bridges threshold-noise)
+  set(name PipelineInputsTest_${input})
+  if(input STREQUAL modelfaces-one-wall)
+    flowcenterline_add_test(${name} SOURCES PipelineInputsTest.cxx LIBRARIES FlowCenterlinePipeline VTK::FiltersSources ARGS ${input})
+    set(inputsTarget ${name})
+  else()
+    add_test(NAME ${name} COMMAND ${inputsTarget} ${input})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  endif()
+endforeach()

@@ -7,6 +7,7 @@
 #include "LabelmapPhantoms.h"
 #include "LabelmapSurface.h"
 #include "PhantomModifiers.h"
+#include "Pipeline/InputPhantoms.h"
 #include "SurfaceCheck.h"
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
@@ -87,6 +88,35 @@ int main()
   flat->GetPointData()->SetScalars(values);
   FC_CHECK_THROWS(fc::LabelmapFromImageData(flat, "flat"), fc::InputError); // 2-D
   FC_CHECK_THROWS(fc::LabelmapFromImageData(image, "empty"), fc::InputError); // empty
+
+  // A tube with the defects of a thresholded scan: specks, voxels touching it
+  // only across an edge or a corner, blobs on one-voxel bridges, holes. The
+  // kept lumen is the clean tube's voxels again (give or take a bridge's
+  // foot), its surface one closed manifold piece.
+  const fc::Phantom clean = fc::MakeStraightTube(1.0, 10.0);
+  vtkSmartPointer<vtkImageData> defective = fctest::Padded(fc::Voxelize(clean, 0.1), 8);
+  size_t cleanVoxels = 0;
+  for (vtkIdType v = 0; v < defective->GetNumberOfPoints(); ++v)
+  {
+    cleanVoxels += defective->GetPointData()->GetScalars()->GetComponent(v, 0) != 0 ? 1 : 0;
+  }
+  FC_CHECK(fctest::AddSpecks(defective, 10, 1) == 10);
+  FC_CHECK(fctest::AddDiagonalContacts(defective, 20, 2) == 20);
+  FC_CHECK(fctest::AddBridgedBlobs(defective, 3, 3) == 3);
+  FC_CHECK(fctest::AddHoles(defective, 10, 4) == 10);
+  const fc::LabelmapSurface repaired = fc::ExtractLabelmapSurface(fc::LabelmapFromImageData(defective, "defective tube"), parameters);
+  for (const std::string& note : repaired.Notes)
+  {
+    std::printf("note: %s\n", note.c_str());
+  }
+  std::printf("defective tube: kept %zu voxels, the clean tube has %zu\n", repaired.KeptVoxels, cleanVoxels);
+  FC_CHECK(repaired.Notes.size() == 3);
+  FC_CHECK(repaired.Notes[0].find("separate pieces; kept the largest") != std::string::npos); // specks, contacts
+  FC_CHECK(repaired.Notes[1].find("filled 10 hole(s)") != std::string::npos);
+  FC_CHECK(repaired.Notes[2].find("dropped 3 blob(s)") != std::string::npos);
+  FC_CHECK(repaired.KeptVoxels >= cleanVoxels && repaired.KeptVoxels <= cleanVoxels + 3);
+  const fc::SurfaceDefects repairedDefects = fc::AnalyseSurface(repaired.Surface);
+  FC_CHECK(repairedDefects.IsClosedManifoldSingleComponent() && repairedDefects.NumberOfInconsistentEdges == 0);
 
   // The tree: decimated (to fewer triangles than the flying-edges surface),
   // and closed, manifold and in one piece. DecimatePro at the default target

@@ -1,0 +1,267 @@
+// Issue 13, items 3 and 4, end to end: inputs as other tools give them, run
+// with no extra flags. SimVascular-style models with several wall faces (and
+// one), with and without given endpoints; labelmaps with specks, one-voxel
+// bridges, diagonal-only contacts and holes; a thresholded grey image with
+// noise; surfaces with stray pieces. Each gives one path per outlet, every
+// point inside the lumen, path ends within one radius of the vessel ends,
+// and a mean distance to the true axis within 1 % of R on surfaces, 3 % on
+// labelmaps (their staircase, as the voxelized-phantom tests allow).
+#include "BinaryLabelmap.h"
+#include "BranchingPhantoms.h"
+#include "FlowCenterlinePipeline.h"
+#include "InputPhantoms.h"
+#include "PhantomModifiers.h"
+#include "PipelineAccuracy.h"
+#include "SurfaceCheck.h"
+#include "TestingMacros.h"
+#include "TubePhantoms.h"
+#include "VesselInput.h"
+
+#include <cstring>
+
+namespace {
+
+constexpr int Resolution = 24;
+
+struct Case {
+  const char* Name;
+  const fc::Phantom* Truth;
+  std::vector<Eigen::Vector3d> Junctions;
+  double MaxMeanError; // fraction of R
+  bool Labelmap;
+};
+
+bool Check(const Case& c, const fc::VesselInput& input, const fc::PipelineResult& run)
+{
+  const fc::Phantom& phantom = *c.Truth;
+  const fc::CenterlineResult& result = run.Centerline;
+  const double r = phantom.NominalRadius;
+  const int outlets = static_cast<int>(phantom.Endpoints.size()) - 1;
+  // Away from the junctions; on labelmaps also from the ends, where the cut
+  // planes meet the staircase.
+  const fctest::PhantomError e = fctest::MeasurePhantomError(result, phantom, c.Junctions, 2.0 * r, c.Labelmap ? 1.5 * r : 0);
+  const size_t outside = fc::FindPointsOutsideLumen(result, run.Mesh).size();
+  for (const std::string& note : input.Notes)
+  {
+    std::printf("note: %s\n", note.c_str());
+  }
+  // Path ends within one radius of the true vessel ends.
+  int endsOff = 0;
+  for (const fc::Boundary& b : result.Boundaries)
+  {
+    if (b.Id < fc::FirstOutletId)
+    {
+      continue;
+    }
+    const std::vector<Eigen::Vector3d> path = result.PathPoints(b.Id);
+    if (path.size() < 2)
+    {
+      ++endsOff;
+      continue;
+    }
+    for (const Eigen::Vector3d& end : { path.front(), path.back() })
+    {
+      double best = 1e300;
+      for (size_t k = 0; k < phantom.Endpoints.size(); ++k)
+      {
+        best = std::min(best, (end - phantom.Endpoints[k]).norm() / phantom.Capped.Boundaries[k].Radius);
+      }
+      endsOff += best <= 1.0 ? 0 : 1;
+    }
+  }
+  std::printf("%s: %d paths / %d outlets, %zu points outside, %d path ends off, error mean %.3f %% R, max %.3f %% R (%d points)\n",
+    c.Name, fctest::CountPaths(result), outlets, outside, endsOff, 100 * e.Mean / r, 100 * e.Max / r, e.Points);
+  bool ok = true;
+  auto require = [&](bool condition, const char* what) {
+    if (!condition)
+    {
+      std::fprintf(stderr, "%s: %s\n", c.Name, what);
+      ok = false;
+    }
+  };
+  require(fctest::CountPaths(result) == outlets, "not one path per outlet");
+  require(outside == 0, "centerline points outside the lumen");
+  require(endsOff == 0, "a path end farther than one radius from the vessel end");
+  require(e.Points > 0 && e.Mean <= c.MaxMeanError * r, "mean error above the bound");
+  return ok;
+}
+
+fc::PipelineResult Run(const fc::VesselInput& input, bool labelmap)
+{
+  fc::PipelineParameters parameters;
+  parameters.Endpoints = input.Endpoints;
+  if (!labelmap)
+  {
+    // The phantom surfaces are clean and coarse: keep them as they are.
+    parameters.Mesh.CellsAcrossDiameter = 6;
+    parameters.Mesh.MinimumCellsAcrossDiameter = 2;
+    parameters.Mesh.CheckSelfIntersections = false;
+  }
+  fc::FlowCenterlinePipeline pipeline;
+  return pipeline.Run(input.Surface, parameters);
+}
+
+fc::VesselInputOptions GivenEndpoints(const fc::Phantom& phantom)
+{
+  fc::VesselInputOptions options;
+  options.Inlet = phantom.Endpoints[0];
+  options.Outlets.assign(phantom.Endpoints.begin() + 1, phantom.Endpoints.end());
+  return options;
+}
+
+bool HasNote(const fc::VesselInput& input, const char* text)
+{
+  for (const std::string& note : input.Notes)
+  {
+    if (note.find(text) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+const std::vector<Eigen::Vector3d> Junction{ { 0, 0, 6.0 } };
+
+int ModelFacesOneWall()
+{
+  const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, Resolution);
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 2, 3, 4 };
+  layout.WallIds = { 1 };
+  const fc::VesselInput input = fc::ResolveEndpoints(fctest::WithModelFaces(y, layout), {}, "Y, one wall face");
+  FC_CHECK(input.Endpoints.size() == 3 && fc::FindOpenRims(input.Surface).size() == 3);
+  FC_CHECK(Check({ "ModelFaceID, one wall", &y, Junction, 0.01, false }, input, Run(input, false)));
+  return EXIT_SUCCESS;
+}
+
+// Four wall faces (one per vessel), a ring and a patch of wall smaller than
+// every cap, ids in no order: the caps by their shape.
+int ModelFacesWalls()
+{
+  const fc::Phantom tri = fc::MakeTrifurcation(1.0, { 0.8, 0.6, 0.5 }, 6.0, 6.0, Resolution);
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 9, 1, 5, 3 };
+  layout.WallIds = { 7, 2, 11, 4 };
+  layout.RingId = 6;
+  layout.PatchId = 8;
+  const fc::VesselInput input = fc::ResolveEndpoints(fctest::WithModelFaces(tri, layout), {}, "trifurcation, four walls");
+  FC_CHECK(input.Endpoints.size() == 4 && HasNote(input, "merged into one wall"));
+  FC_CHECK(Check({ "ModelFaceID, several walls", &tri, Junction, 0.01, false }, input, Run(input, false)));
+  return EXIT_SUCCESS;
+}
+
+// The same kind of model with the endpoints given: the caps they are on open.
+int ModelFacesWallsGiven()
+{
+  const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, Resolution);
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 6, 2, 4 };
+  layout.WallIds = { 5, 3, 1 };
+  const fc::VesselInput input = fc::ResolveEndpoints(fctest::WithModelFaces(y, layout), GivenEndpoints(y), "Y, three walls");
+  FC_CHECK(fc::FindOpenRims(input.Surface).size() == 3 && HasNote(input, "ModelFaceID 6 2 4"));
+  FC_CHECK(Check({ "ModelFaceID, several walls, endpoints given", &y, Junction, 0.01, false }, input, Run(input, false)));
+  return EXIT_SUCCESS;
+}
+
+// Stray closed and open pieces beside a closed Y (points given) and beside
+// an open-ended stenosis (no points: its rims).
+int SurfaceStrays()
+{
+  const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, Resolution);
+  const fc::VesselInput input = fc::ResolveEndpoints(fctest::WithStrayPieces(y, 5, 17), GivenEndpoints(y), "Y with strays");
+  FC_CHECK(HasNote(input, "separate components; kept the one the endpoints are on"));
+  FC_CHECK(Check({ "surface with stray pieces", &y, Junction, 0.01, false }, input, Run(input, false)));
+
+  const fc::Phantom stenosis = fc::MakeStenosisTube(1.0, 12.0, 0.7, 4.0, Resolution);
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 2, 3 };
+  layout.WallIds = { 1 };
+  std::vector<fc::VesselEnd> caps;
+  const vtkSmartPointer<vtkPolyData> open = fc::RemoveCapFaces(fctest::WithModelFaces(stenosis, layout), {}, caps, "stenosis");
+  fc::Phantom openStenosis = stenosis;
+  openStenosis.ClosedSurface = fc::PrepareSurface(open, "open stenosis");
+  const fc::VesselInput rims = fc::ResolveEndpoints(fctest::WithStrayPieces(openStenosis, 4, 5), {}, "open stenosis with strays");
+  FC_CHECK(rims.Endpoints.size() == 2 && HasNote(rims, "kept the largest"));
+  FC_CHECK(Check({ "open surface with stray pieces", &stenosis, {}, 0.01, false }, rims, Run(rims, false)));
+  return EXIT_SUCCESS;
+}
+
+fc::VesselInput FromLabels(vtkImageData* labels, const fc::Phantom& phantom, const char* what)
+{
+  return fc::LabelmapVesselInput(fc::LabelmapFromImageData(labels, what), GivenEndpoints(phantom), what);
+}
+
+// Labelmaps at 0.1 R with the defects of a real segmentation.
+int LabelmapSpecks()
+{
+  const fc::Phantom y = fc::MakeYBifurcation();
+  vtkSmartPointer<vtkImageData> labels = fctest::Padded(fc::Voxelize(y, 0.1 * y.NominalRadius), 8);
+  FC_CHECK(fctest::AddSpecks(labels, 40, 3) == 40);
+  FC_CHECK(fctest::AddHoles(labels, 30, 4) == 30);
+  const fc::VesselInput input = FromLabels(labels, y, "Y labelmap with specks and holes");
+  FC_CHECK(HasNote(input, "other piece(s)") && HasNote(input, "hole(s) enclosed"));
+  FC_CHECK(Check({ "labelmap with specks and holes", &y, Junction, 0.03, true }, input, Run(input, true)));
+  return EXIT_SUCCESS;
+}
+
+int LabelmapDiagonal()
+{
+  const fc::Phantom tri = fc::MakeTrifurcation();
+  vtkSmartPointer<vtkImageData> labels = fctest::Padded(fc::Voxelize(tri, 0.1 * tri.NominalRadius), 8);
+  FC_CHECK(fctest::AddDiagonalContacts(labels, 60, 5) == 60);
+  const fc::VesselInput input = FromLabels(labels, tri, "trifurcation labelmap with diagonal contacts");
+  FC_CHECK(HasNote(input, "other piece(s)"));
+  FC_CHECK(Check({ "labelmap with diagonal-only contacts", &tri, Junction, 0.03, true }, input, Run(input, true)));
+  return EXIT_SUCCESS;
+}
+
+int LabelmapBridges()
+{
+  const fc::Phantom y = fc::MakeYBifurcation();
+  vtkSmartPointer<vtkImageData> labels = fctest::Padded(fc::Voxelize(y, 0.1 * y.NominalRadius), 8);
+  FC_CHECK(fctest::AddBridgedBlobs(labels, 6, 7) == 6);
+  const fc::VesselInput input = FromLabels(labels, y, "Y labelmap with bridged blobs");
+  FC_CHECK(HasNote(input, "6 blob(s) joined to the lumen only by a bridge"));
+  FC_CHECK(Check({ "labelmap with one-voxel bridges", &y, Junction, 0.03, true }, input, Run(input, true)));
+  return EXIT_SUCCESS;
+}
+
+// A contrast CT of the Y: noise of 40 HU, 0.2 % salt-and-pepper voxels,
+// thresholded at 150 HU as --threshold 150 does.
+int ThresholdNoise()
+{
+  const fc::Phantom y = fc::MakeYBifurcation();
+  vtkSmartPointer<vtkImageData> labels = fctest::Padded(fc::Voxelize(y, 0.1 * y.NominalRadius), 8);
+  vtkSmartPointer<vtkImageData> grey = fctest::GreyImage(labels, 40, 0.002, 9);
+  fc::LabelSelection selection;
+  selection.Threshold = std::make_pair(150.0, 1e30);
+  const fc::BinaryLabelmap lumen = fc::SelectLumen(grey, selection, "noisy CT");
+  const fc::VesselInput input = fc::LabelmapVesselInput(lumen, GivenEndpoints(y), "noisy CT");
+  FC_CHECK(HasNote(input, "other piece(s)"));
+  FC_CHECK(Check({ "thresholded grey image with noise", &y, Junction, 0.03, true }, input, Run(input, true)));
+  return EXIT_SUCCESS;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const char* which = argc > 1 ? argv[1] : "all";
+  return fctest::RunReportingExceptions([&] {
+    int status = EXIT_SUCCESS;
+    auto run = [&](const char* name, int (*test)()) {
+      if (std::strcmp(which, "all") && std::strcmp(which, name)) return;
+      if (test() != EXIT_SUCCESS) status = EXIT_FAILURE;
+    };
+    run("modelfaces-one-wall", ModelFacesOneWall);
+    run("modelfaces-walls", ModelFacesWalls);
+    run("modelfaces-walls-given", ModelFacesWallsGiven);
+    run("surface-strays", SurfaceStrays);
+    run("labelmap-specks", LabelmapSpecks);
+    run("labelmap-diagonal", LabelmapDiagonal);
+    run("labelmap-bridges", LabelmapBridges);
+    run("threshold-noise", ThresholdNoise);
+    return status;
+  });
+}
