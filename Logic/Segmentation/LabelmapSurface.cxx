@@ -168,9 +168,9 @@ std::string Voxels(size_t count)
 void FillEnclosedHoles(PaddedGrid& grid, LabelmapSurface& result)
 {
   std::vector<size_t> sizes;
-  // 26-connected background: a hole touching the outside only at an edge or a
-  // corner is still outside, as the surface extraction sees it.
-  const std::vector<int> background = FloodPieces(grid, [&](vtkIdType v) { return grid.Values[v] == 0; }, true, sizes);
+  // 6-connected background: a pit touching the outside only at an edge or a
+  // corner is filled too; flying edges would close it into a speck of its own.
+  const std::vector<int> background = FloodPieces(grid, [&](vtkIdType v) { return grid.Values[v] == 0; }, false, sizes);
   const int outside = background[0]; // the border
   size_t filled = 0;
   for (size_t v = 0; v < grid.Values.size(); ++v)

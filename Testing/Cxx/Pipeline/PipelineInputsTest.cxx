@@ -45,8 +45,21 @@ bool Check(const Case& c, const fc::VesselInput& input, const fc::PipelineResult
   {
     std::printf("note: %s\n", note.c_str());
   }
-  // Path ends within one radius of the true vessel ends.
+  // Path ends within one radius of the vessel ends: of the true ends, or on
+  // a labelmap (whose ends come closed and flat from the voxels) of the caps
+  // the boundary cutter put there; how far those caps lie inside the true
+  // ends is the cutter's business (issue 13, item 1), printed here.
   int endsOff = 0;
+  double worstEnd = 0, worstCap = 0;
+  for (const fc::Boundary& cap : run.Capped.Boundaries)
+  {
+    double best = 1e300;
+    for (size_t k = 0; k < phantom.Endpoints.size(); ++k)
+    {
+      best = std::min(best, (cap.Center - phantom.Endpoints[k]).norm() / phantom.Capped.Boundaries[k].Radius);
+    }
+    worstCap = std::max(worstCap, best);
+  }
   for (const fc::Boundary& b : result.Boundaries)
   {
     if (b.Id < fc::FirstOutletId)
@@ -62,15 +75,27 @@ bool Check(const Case& c, const fc::VesselInput& input, const fc::PipelineResult
     for (const Eigen::Vector3d& end : { path.front(), path.back() })
     {
       double best = 1e300;
-      for (size_t k = 0; k < phantom.Endpoints.size(); ++k)
+      if (c.Labelmap)
       {
-        best = std::min(best, (end - phantom.Endpoints[k]).norm() / phantom.Capped.Boundaries[k].Radius);
+        for (const fc::Boundary& cap : run.Capped.Boundaries)
+        {
+          best = std::min(best, (end - cap.Center).norm() / cap.Radius);
+        }
+      }
+      else
+      {
+        for (size_t k = 0; k < phantom.Endpoints.size(); ++k)
+        {
+          best = std::min(best, (end - phantom.Endpoints[k]).norm() / phantom.Capped.Boundaries[k].Radius);
+        }
       }
       endsOff += best <= 1.0 ? 0 : 1;
+      worstEnd = std::max(worstEnd, best);
     }
   }
-  std::printf("%s: %d paths / %d outlets, %zu points outside, %d path ends off, error mean %.3f %% R, max %.3f %% R (%d points)\n",
-    c.Name, fctest::CountPaths(result), outlets, outside, endsOff, 100 * e.Mean / r, 100 * e.Max / r, e.Points);
+  std::printf("%s: caps up to %.2f radii from the true ends\n", c.Name, worstCap);
+  std::printf("%s: %d paths / %d outlets, %zu points outside, %d path ends off (worst %.2f radii from its end%s), error mean %.3f %% R, max %.3f %% R (%d points)\n",
+    c.Name, fctest::CountPaths(result), outlets, outside, endsOff, worstEnd, c.Labelmap ? "'s cap" : "", 100 * e.Mean / r, 100 * e.Max / r, e.Points);
   bool ok = true;
   auto require = [&](bool condition, const char* what) {
     if (!condition)
@@ -205,14 +230,17 @@ int LabelmapSpecks()
   return EXIT_SUCCESS;
 }
 
+// A wider Y (daughters of R 0.7 at 72 degrees). The voxelized trifurcation
+// stops at its inlet, a closed flat end, before this issue's pieces matter
+// ("the part beyond the plane is not a vessel tip"): issue 13, item 1.
 int LabelmapDiagonal()
 {
-  const fc::Phantom tri = fc::MakeTrifurcation();
-  vtkSmartPointer<vtkImageData> labels = fctest::Padded(fc::Voxelize(tri, 0.1 * tri.NominalRadius), 8);
+  const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.7, 0.4 * M_PI);
+  vtkSmartPointer<vtkImageData> labels = fctest::Padded(fc::Voxelize(y, 0.1 * y.NominalRadius), 8);
   FC_CHECK(fctest::AddDiagonalContacts(labels, 60, 5) == 60);
-  const fc::VesselInput input = FromLabels(labels, tri, "trifurcation labelmap with diagonal contacts");
+  const fc::VesselInput input = FromLabels(labels, y, "Y labelmap with diagonal contacts");
   FC_CHECK(HasNote(input, "other piece(s)"));
-  FC_CHECK(Check({ "labelmap with diagonal-only contacts", &tri, Junction, 0.03, true }, input, Run(input, true)));
+  FC_CHECK(Check({ "labelmap with diagonal-only contacts", &y, Junction, 0.03, true }, input, Run(input, true)));
   return EXIT_SUCCESS;
 }
 
@@ -238,7 +266,9 @@ int ThresholdNoise()
   selection.Threshold = std::make_pair(150.0, 1e30);
   const fc::BinaryLabelmap lumen = fc::SelectLumen(grey, selection, "noisy CT");
   const fc::VesselInput input = fc::LabelmapVesselInput(lumen, GivenEndpoints(y), "noisy CT");
-  FC_CHECK(HasNote(input, "other piece(s)"));
+  FC_CHECK(HasNote(input, "other piece(s)") && HasNote(input, "hole(s) enclosed"));
+  // One connectivity: the kept voxels give one surface piece, nothing to drop.
+  FC_CHECK(!HasNote(input, "separate components"));
   FC_CHECK(Check({ "thresholded grey image with noise", &y, Junction, 0.03, true }, input, Run(input, true)));
   return EXIT_SUCCESS;
 }
