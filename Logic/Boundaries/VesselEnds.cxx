@@ -449,6 +449,10 @@ vtkSmartPointer<vtkPolyData> RemoveCapFacesNear(vtkPolyData* surface, const std:
   const std::vector<int>& capIds, std::vector<VesselEnd>& caps, const std::string& what)
 {
   caps.clear();
+  if (!capIds.empty() && !FaceIdArray(surface))
+  {
+    throw InputError(what + ": --cap-ids needs a cell array ModelFaceID on the surface, and it has none");
+  }
   const std::vector<ModelFace> described = ClassifyModelFaces(surface);
   std::vector<const ModelFace*> candidates;
   for (const ModelFace& face : described)

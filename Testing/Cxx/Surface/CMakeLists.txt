@@ -6,3 +6,4 @@ flowcenterline_add_test(SurfaceReaderFormatsTest SOURCES SurfaceReaderFormatsTes
 flowcenterline_add_test(SurfaceReaderErrorsTest SOURCES SurfaceReaderErrorsTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(SurfaceCheckTest SOURCES SurfaceCheckTest.cxx LIBRARIES ${libraries})
 flowcenterline_add_test(SurfaceReaderAortaTest SOURCES SurfaceReaderAortaTest.cxx LIBRARIES ${libraries})
+flowcenterline_add_test(SurfaceComponentsTest SOURCES SurfaceComponentsTest.cxx LIBRARIES ${libraries})
