@@ -83,7 +83,7 @@ std::string ModelFace::Describe() const
     std::snprintf(text, sizeof text, "a flat patch meeting its neighbours at %.0f degrees", this->RimCreaseDegrees);
     shape = text;
   }
-  std::snprintf(text, sizeof text, "ModelFaceID %d (area %.3g mm², ", this->Id, this->Area);
+  std::snprintf(text, sizeof text, "ModelFaceID %d (area %.3g mm^2, ", this->Id, this->Area);
   return text + shape + ")";
 }
 

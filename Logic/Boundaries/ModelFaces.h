@@ -24,7 +24,7 @@ struct ModelFace {
   double RimCreaseDegrees = 0;                      // mean angle between its normals and its neighbours' across the rim
   bool IsCap = false;
 
-  // "ModelFaceID 3 (area 12.5 mm², a flat disk)" or "... (a tube: 2 rims)".
+  // "ModelFaceID 3 (area 12.5 mm^2, a flat disk)" or "... (a tube: 2 rims)".
   std::string Describe() const;
 };
 

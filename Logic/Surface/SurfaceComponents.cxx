@@ -69,7 +69,7 @@ double DistanceToTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, co
 std::string Size(const SurfaceComponent& component)
 {
   char text[120];
-  std::snprintf(text, sizeof text, "%s triangles, %.3g mm²", FormatCount(component.Triangles).c_str(), component.Area);
+  std::snprintf(text, sizeof text, "%s triangles, %.3g mm^2", FormatCount(component.Triangles).c_str(), component.Area);
   return text;
 }
 
@@ -238,7 +238,7 @@ KeptComponent KeepVesselComponent(vtkPolyData* surface, const std::vector<Eigen:
   }
   char text[400];
   std::snprintf(text, sizeof text,
-    "the surface has %d separate components; kept %s (%s), dropped %d other piece(s) of %s triangles and %.3g mm² in all (the largest %s triangles)",
+    "the surface has %d separate components; kept %s (%s), dropped %d other piece(s) of %s triangles and %.3g mm^2 in all (the largest %s triangles)",
     count, why.c_str(), Size(components[keep]).c_str(), count - 1, FormatCount(droppedTriangles).c_str(), droppedArea,
     FormatCount(largestDropped).c_str());
   result.Notes.push_back(text);
