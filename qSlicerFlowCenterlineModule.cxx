@@ -3,6 +3,11 @@
 
 #include "vtkSlicerFlowCenterlineLogic.h"
 
+#include "TetGenExecutable.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
 qSlicerFlowCenterlineModule::qSlicerFlowCenterlineModule(QObject* parent)
   : Superclass(parent)
 {
@@ -53,6 +58,19 @@ QStringList qSlicerFlowCenterlineModule::dependencies() const
 void qSlicerFlowCenterlineModule::setup()
 {
   this->Superclass::setup();
+  // TetGen runs in flowcenterline-tetgen, installed beside the module's
+  // library, so that a TetGen crash cannot end the Slicer session.
+  if (auto* logic = vtkSlicerFlowCenterlineLogic::SafeDownCast(this->logic()))
+  {
+    logic->SetTetGenExecutable(FindTetGenExecutable(this->path()));
+  }
+}
+
+std::string qSlicerFlowCenterlineModule::FindTetGenExecutable(const QString& modulePath)
+{
+  const std::string beside = fc::FindTetGenExecutable({ QFileInfo(modulePath).absolutePath().toStdString() });
+  return beside.empty() ? fc::FindTetGenExecutableBeside(QCoreApplication::applicationFilePath().toStdString())
+                        : beside;
 }
 
 qSlicerAbstractModuleRepresentation* qSlicerFlowCenterlineModule::createWidgetRepresentation()

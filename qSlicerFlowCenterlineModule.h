@@ -4,6 +4,8 @@
 #include "qSlicerLoadableModule.h"
 #include "qSlicerFlowCenterlineModuleExport.h"
 
+#include <string>
+
 class qSlicerFlowCenterlineModulePrivate;
 
 class Q_SLICER_QTMODULES_FLOWCENTERLINE_EXPORT qSlicerFlowCenterlineModule : public qSlicerLoadableModule
@@ -24,6 +26,10 @@ public:
   QIcon icon() const override;
   QStringList categories() const override;
   QStringList dependencies() const override;
+
+  // flowcenterline-tetgen beside the module's library (modulePath), else
+  // beside Slicer or in the build tree; empty when none is there.
+  static std::string FindTetGenExecutable(const QString& modulePath);
 
 protected:
   void setup() override;

@@ -1,4 +1,5 @@
 #include "qSlicerFlowCenterlineModuleWidget.h"
+#include "qSlicerFlowCenterlineModule.h"
 
 #include "qFlowCenterlinePanelWidget.h"
 #include "qFlowCenterlineParametersWidget.h"
@@ -122,6 +123,11 @@ void qSlicerFlowCenterlineModuleWidget::setup()
 
   d->Panel = new qFlowCenterlinePanelWidget;
   d->Panel->setInputFromHost(true);
+  if (this->module())
+  {
+    // TetGen in its own process: a TetGen crash fails the run, not Slicer.
+    d->Panel->runner()->setTetGenExecutable(qSlicerFlowCenterlineModule::FindTetGenExecutable(this->module()->path()));
+  }
   layout->addWidget(d->Panel);
 
   for (qMRMLNodeComboBox* selector : { d->InputSelector, d->EndpointsSelector, d->CenterlineModelSelector,

@@ -1,6 +1,7 @@
 #include "CommandLineOptions.h"
 #include "Errors.h"
 #include "MemoryGuard.h"
+#include "TetGenExecutable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,7 +108,10 @@ Mesh:
   --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)
   --radius-edge-ratio F    TetGen quality bound, > 1.1 (default 1.5)
   --max-edge MM            upper bound on edge lengths, mm (default: none)
-  --no-intersection-check  skip TetGen's self-intersection check (faster; unsafe input may crash TetGen)
+  --no-intersection-check  skip the self-intersection check before meshing (~30 ms on a 50k-triangle
+                           surface): a crossing surface then fails later and may name no place
+  --in-process-tetgen      run TetGen in this process instead of in flowcenterline-tetgen (a few per cent
+                           faster; a TetGen crash then ends the run without an error message)
   --keep-fine-surface      mesh a surface much finer than the mesh size as it is (slower) instead of
                            decimating it toward the mesh size, within 5 % of the thinnest radius
   --max-memory SIZE        refuse a run whose mesh would need more (e.g. 8G, 512M; default half the RAM)
@@ -153,6 +157,7 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
   CommandLineOptions options;
   PipelineParameters& p = options.Pipeline;
   bool haveInlet = false;
+  bool inProcessTetGen = false;
   std::vector<Eigen::Vector3d> outlets;
   for (int i = first; i < argc; ++i)
   {
@@ -221,6 +226,7 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
     else if (key == "max-edge") p.Mesh.MaxEdgeLength = ParseNumber(key, value());
     else if (key == "no-intersection-check") p.Mesh.CheckSelfIntersections = false;
     else if (key == "keep-fine-surface") p.Mesh.CoarsenFineSurface = false;
+    else if (key == "in-process-tetgen") inProcessTetGen = true;
     else if (key == "max-memory") MemoryGuard::SetLimitBytes(MemoryGuard::ParseSize("--max-memory", value()));
     else if (key == "viscosity") p.Flow.Viscosity = ParseNumber(key, value());
     else if (key == "density") p.Flow.Density = ParseNumber(key, value());
@@ -257,6 +263,16 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
   }
   p.Endpoints.insert(p.Endpoints.end(), outlets.begin(), outlets.end());
   options.InletGiven = haveInlet;
+  // TetGen in its own process, so that a TetGen crash is an error (exit 3).
+  if (!inProcessTetGen)
+  {
+    p.Mesh.TetGenExecutable = FindTetGenExecutableBeside(argc > 0 ? argv[0] : "");
+    if (p.Mesh.TetGenExecutable.empty())
+    {
+      options.TetGenNote = TetGenExecutableName() + " was not found beside this program: TetGen runs in this "
+                                                  "process, where a TetGen crash would end the run";
+    }
+  }
   if (!outlets.empty() && !haveInlet)
   {
     throw InputError("outlets given without --inlet");

@@ -25,6 +25,7 @@ struct CommandLineOptions {
   PipelineParameters Pipeline;
   bool SummaryJson = false;           // --summary-json: one JSON line on stdout
   bool Quiet = false;                 // --quiet: no progress on stderr
+  std::string TetGenNote;             // why TetGen runs in process (no helper found), else empty
   std::vector<std::string> Positional;
   std::map<std::string, std::string> Extra; // subcommand-specific --key value pairs
 };

@@ -111,6 +111,10 @@ void ConnectPipeline(FlowCenterlinePipeline& pipeline, const CommandLineOptions&
 {
   auto last = std::make_shared<std::string>();
   const bool quiet = options.Quiet;
+  if (!quiet && !options.TetGenNote.empty())
+  {
+    std::fprintf(stderr, "note: %s\n", options.TetGenNote.c_str());
+  }
   pipeline.SetProgressCallback([&pipeline, last, quiet](const std::string& stage, double fraction, const std::string& detail) {
     if (InterruptRequested)
     {

@@ -313,6 +313,10 @@ bool vtkSlicerFlowCenterlineLogic::Run(vtkMRMLFlowCenterlineParametersNode* node
       throw fc::InputError("the Flow Centerline logic has no scene");
     }
     PipelineInput input = PrepareInput(node);
+    if (input.Parameters.Mesh.TetGenExecutable.empty())
+    {
+      input.Parameters.Mesh.TetGenExecutable = this->TetGenExecutable;
+    }
     const fc::PipelineResult result = pipeline->Run(input.Surface, input.Parameters);
     this->ApplyResult(node, result);
     ok = true;

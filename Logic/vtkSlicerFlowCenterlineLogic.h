@@ -41,6 +41,11 @@ public:
   std::string GetErrorMessage() const { return this->ErrorMessage; }
   // The stage the last progress event came from ("mesh", "flow", ...).
   std::string GetProgressStage() const { return this->ProgressStage; }
+  // The flowcenterline-tetgen helper that Run() meshes through, so that a
+  // TetGen crash fails the run instead of ending Slicer (the module sets the
+  // one beside its library); empty: TetGen runs in Slicer's process.
+  void SetTetGenExecutable(const std::string& path) { this->TetGenExecutable = path; }
+  std::string GetTetGenExecutable() const { return this->TetGenExecutable; }
 
 #ifndef __VTK_WRAP__
   // The parts of Run(), for a GUI that runs the pipeline in a worker thread.
@@ -71,6 +76,7 @@ private:
 
   std::string ErrorMessage;
   std::string ProgressStage;
+  std::string TetGenExecutable;
 #ifndef __VTK_WRAP__
   std::shared_ptr<fc::FlowCenterlinePipeline> Running;
   std::atomic<bool> CancelRequested{ false };

@@ -4,6 +4,8 @@
 #include "IsobarLevels.h"
 #include "IsobarPolyData.h"
 #include "MarchingTetrahedra.h"
+#include "TetGenExecutable.h"
+#include <QCoreApplication>
 
 #include <QPointer>
 #include <QThread>
@@ -52,6 +54,10 @@ qFlowCenterlinePipelineRunner::qFlowCenterlinePipelineRunner(QObject* parent)
   this->ProgressTimer->setSingleShot(true);
   connect(this->ProgressTimer, &QTimer::timeout, this, &qFlowCenterlinePipelineRunner::deliverProgress);
   this->ProgressClock.start();
+  if (QCoreApplication::instance())
+  {
+    this->TetGenExecutable = fc::FindTetGenExecutableBeside(QCoreApplication::applicationFilePath().toStdString());
+  }
 }
 
 qFlowCenterlinePipelineRunner::~qFlowCenterlinePipelineRunner()
@@ -117,7 +123,12 @@ bool qFlowCenterlinePipelineRunner::start(vtkPolyData* surface, const fc::Pipeli
       Qt::QueuedConnection);
   });
 
-  this->Thread = QThread::create([self, pipeline, copy, parameters, isobarLevels, cancelRequested]() {
+  fc::PipelineParameters runParameters = parameters;
+  if (runParameters.Mesh.TetGenExecutable.empty())
+  {
+    runParameters.Mesh.TetGenExecutable = this->TetGenExecutable;
+  }
+  this->Thread = QThread::create([self, pipeline, copy, parameters = runParameters, isobarLevels, cancelRequested]() {
     Outcome outcome = Outcome::Succeeded;
     QString message;
     auto result = std::make_shared<qFlowCenterlineRunResult>();

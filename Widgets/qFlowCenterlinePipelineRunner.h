@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <memory>
+#include <string>
 
 class QThread;
 class QTimer;
@@ -40,6 +41,13 @@ public:
 
   // Number of isobaric levels computed for display after the run (0: none).
   void setDisplayIsobarLevels(int levels) { this->DisplayIsobarLevels = levels; }
+
+  // The flowcenterline-tetgen helper for runs whose parameters name none, so
+  // that a TetGen crash fails the run instead of ending the application.
+  // Default: the helper beside the application (fc::FindTetGenExecutableBeside);
+  // empty: TetGen runs in the application's process.
+  void setTetGenExecutable(const std::string& path) { this->TetGenExecutable = path; }
+  const std::string& tetGenExecutable() const { return this->TetGenExecutable; }
 
   // Copies the surface and starts; false (and nothing happens) when a run is
   // already going.
@@ -76,6 +84,7 @@ private:
   std::shared_ptr<std::atomic<bool>> CancelRequested;
   std::shared_ptr<const qFlowCenterlineRunResult> Result;
   int DisplayIsobarLevels = 12;
+  std::string TetGenExecutable;
   // The worker's latest progress, taken by the owner's thread.
   std::shared_ptr<qFlowCenterlineProgressMailbox> Mailbox;
   QTimer* ProgressTimer = nullptr; // waits out ProgressIntervalMs

@@ -3,6 +3,7 @@
 #include "Errors.h"
 #include "LocalRadius.h"
 #include "SelfIntersections.h"
+#include "TetGenRunner.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -30,38 +31,14 @@ namespace {
 // vertices' size balls, which leaves edges up to about twice the metric.
 constexpr double MetricPerEdgeLength = 0.5;
 
-std::string TetGenErrorMeaning(int code)
+// In the flowcenterline-tetgen helper when one is given: a TetGen crash
+// there is a ComputeError here (TetGenRunner.h).
+TetGenProcess HelperProcess(const MeshParameters& parameters)
 {
-  switch (code)
-  {
-    case 1: return "out of memory";
-    case 2: return "internal error in TetGen";
-    case 3: return "input surface self-intersects";
-    case 4: return "input surface has a feature too small for the mesh size (very short edge or nearly touching parts)";
-    case 5: return "input surface has two facets too close to each other (nearly self-intersecting)";
-    case 10: return "input surface is invalid (degenerate or duplicated triangles)";
-    default: return "unknown TetGen error";
-  }
-}
-
-// Runs TetGen, turning its thrown int into a ComputeError.
-void RunTetGen(const std::string& switches, tetgenio& in, tetgenio& out)
-{
-  std::vector<char> buffer(switches.begin(), switches.end());
-  buffer.push_back('\0');
-  try
-  {
-    tetrahedralize(buffer.data(), &in, &out);
-  }
-  catch (int code)
-  {
-    throw ComputeError("Tetrahedral meshing failed (TetGen error " + std::to_string(code) + "): " +
-      TetGenErrorMeaning(code) + ". Check the surface for self-intersections and very small triangles.");
-  }
-  catch (const std::bad_alloc&)
-  {
-    throw ComputeError("Tetrahedral meshing failed: out of memory (the mesh is too fine; lower CellsAcrossDiameter)");
-  }
+  TetGenProcess process;
+  process.Executable = parameters.TetGenExecutable;
+  process.TimeoutSeconds = parameters.TetGenTimeoutSeconds;
+  return process;
 }
 
 struct FaceKey {
@@ -268,9 +245,10 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     if (parameters.CheckSelfIntersections)
     {
       // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
-      // intersecting PLC, so look for intersections first (our grid search
-      // takes ~20 ms on the aorta; TetGen's own -d check ~0.4 s, so it runs
-      // only to confirm what the grid search finds).
+      // intersecting PLC: in process that ends the program; in the helper it
+      // is an error, found before meshing here rather than after the crash.
+      // Our grid search takes ~20 ms on the aorta; TetGen's own -d check
+      // ~0.4 s, so it runs only to confirm what the grid search finds.
       const std::vector<TriangleIntersection> intersections = FindSelfIntersections(surface, 1000, progress);
       // The grid test works in floating point with tolerances: triangles that
       // only touch (a flat cap meeting a wall that bends at the rim) can read
@@ -279,7 +257,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       if (confirmed)
       {
         tetgenio exact;
-        RunTetGen("pdzQ", in, exact);
+        RunTetGen("pdzQ", in, exact, HelperProcess(parameters), progress);
         confirmed = exact.numberoftrifaces > 0;
       }
       if (confirmed)
@@ -299,7 +277,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       switches << "/" << parameters.MinDihedralAngle;
     }
     progress.Report("Meshing lumen", 0.1, "TetGen -" + switches.str());
-    RunTetGen(switches.str(), in, out);
+    RunTetGen(switches.str(), in, out, HelperProcess(parameters), progress);
     progress.Check();
 
     CopyTetrahedra(out, mesh);
@@ -352,7 +330,7 @@ TetMesh DelaunayTetrahedralize(const std::vector<Eigen::Vector3d>& points)
       in.pointlist[3 * i + k] = points[i][k];
     }
   }
-  RunTetGen("zQ", in, out);
+  RunTetGen("zQ", in, out, TetGenProcess()); // no facets: nothing to cross
   TetMesh mesh;
   CopyTetrahedra(out, mesh);
   if (mesh.Tetrahedra.empty())

@@ -2,6 +2,7 @@
 // How fine the lumen mesh is. Sizes follow the local vessel radius so a thin
 // branch gets as many cells across as the trunk.
 #include <algorithm>
+#include <string>
 
 namespace fc {
 
@@ -29,10 +30,18 @@ struct MeshParameters {
   // mesh size, not the size of the input's triangles.
   bool CoarsenFineSurface = true;
   // Look for self-intersections before meshing (FindSelfIntersections, ~30 ms
-  // on the aorta). TetGen 1.5 as packaged crashes on a self-intersecting
-  // surface instead of reporting it; switch off only for surfaces known to be
-  // clean (phantoms).
+  // on the aorta) and name a point where the surface crosses itself. Without
+  // it a self-intersecting surface still fails with an error (TetGen's, or,
+  // where TetGen crashes in the helper, the same search run afterwards); in
+  // process (no TetGenExecutable) TetGen 1.5 may crash the program instead.
   bool CheckSelfIntersections = true;
+  // The flowcenterline-tetgen helper that runs TetGen in a process of its own
+  // (TetGenRunner.h), so that a TetGen crash is an error, not the end of the
+  // program; FindTetGenExecutableBeside() finds it. Empty: TetGen runs in this
+  // process (a few per cent faster; what the library does by default).
+  std::string TetGenExecutable;
+  // Stop the helper after this many seconds; 0: no limit.
+  double TetGenTimeoutSeconds = 0;
 };
 
 // The edge length asked for at the wall where the local vessel radius is

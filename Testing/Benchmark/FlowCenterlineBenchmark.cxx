@@ -19,6 +19,7 @@
 #include "LumenMesher.h"
 #include "NamedPhantoms.h"
 #include "SurfaceReader.h"
+#include "TetGenExecutable.h"
 #include "VesselInput.h"
 #include "TubePhantoms.h"
 
@@ -163,6 +164,8 @@ struct Options {
   bool Centerline = true;
   bool Verbose = false;
   std::string OutputFolder = "";
+  // --compare-tetgen-helper: the mesh again through flowcenterline-tetgen.
+  std::string TetGenHelper;
 };
 
 void Print(const CaseFigures& figures)
@@ -223,6 +226,14 @@ void RunFromCapped(CaseFigures& figures, const fc::CappedSurface& capped, const 
   });
   Measure(figures, "TetGen", [&] { mesh = fc::MeshLumen(capped, meshParameters, meshProgress); });
   figures.MeshPreparation = preparation;
+  if (!options.TetGenHelper.empty())
+  {
+    // The same mesh with TetGen in its own process (the tool's default), as a
+    // peer of the in-process run above; not part of the flow total.
+    fc::MeshParameters helper = meshParameters;
+    helper.TetGenExecutable = options.TetGenHelper;
+    Measure(figures, "TetGen helper", [&] { fc::MeshLumen(capped, helper); });
+  }
   figures.Tetrahedra = mesh.NumberOfTetrahedra();
   figures.Points = mesh.NumberOfPoints();
   fc::FlowField flow;
@@ -410,17 +421,28 @@ int main(int argc, char** argv)
     {
       options.OutputFolder.clear();
     }
+    else if (arg == "--compare-tetgen-helper")
+    {
+      options.TetGenHelper = fc::FindTetGenExecutableBeside(argv[0]);
+      if (options.TetGenHelper.empty())
+      {
+        std::fprintf(stderr, "flowcenterline-benchmark: %s not found\n", fc::TetGenExecutableName().c_str());
+        return EXIT_FAILURE;
+      }
+    }
     else
     {
       std::printf("usage: flowcenterline-benchmark [--aorta SURFACE | --no-aorta] [--pipes N1,N2,...] [--phantoms A,B,...]\n"
                   "  [--solver coupled|simple] [--reynolds RE] [--tolerance T] [--cells-across C] [--no-centerline] [--verbose] [--output-folder DIR | --no-write]\n"
+                  "  [--compare-tetgen-helper]\n"
                   "Prints wall time and peak memory (VmHWM, reset between stages) per stage for the VMTK aorta\n"
                   "and generated straight pipes (R = 1 mm) of about N tetrahedra (default 1e4,1e5,1e6),\n"
                   "and the fitted exponent k of cost ~ N^k over the pipes; then the phantoms of `flowcenterline\n"
                   "phantom` (default all: straight,torus,helix,stenosis,y,trifurcation; --phantoms \"\" for none);\n"
                   "then the whole pipeline on the aorta Loop-subdivided N times (--fine-aorta, default 1,2; \"\" for\n"
                   "none; --keep-fine-surface meshes it as given) and on a labelmap of a branching tree with its\n"
-                  "ends found automatically (--no-tree).\n");
+                  "ends found automatically (--no-tree). --compare-tetgen-helper meshes each case again with TetGen\n"
+                  "in flowcenterline-tetgen (stage \"TetGen helper\"), the tool's default, beside the in-process run.\n");
       return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;
     }
   }

@@ -13,3 +13,9 @@ if(TARGET FlowCenterlinePipeline)
   flowcenterline_add_test(TestSurfaceCoarsening SOURCES TestSurfaceCoarsening.cxx
     LIBRARIES FlowCenterlinePipeline FlowCenterlineMesh FlowCenterlinePhantoms FlowCenterlineSurface)
 endif()
+# TetGen through the flowcenterline-tetgen helper: exchange files, same mesh,
+# crashes and self-intersecting surfaces as errors.
+flowcenterline_add_test(TestTetGenHelper SOURCES TestTetGenHelper.cxx
+  LIBRARIES FlowCenterlineMesh FlowCenterlinePhantoms VTK::vtksys TetGen::TetGen
+  ARGS $<TARGET_FILE:flowcenterline-tetgen>)
+add_dependencies(TestTetGenHelper flowcenterline-tetgen)

@@ -84,6 +84,10 @@ fc_bad_input_case(HugeVertex INPUT huge-vertex.vtp EXPECT "[a-z]" ARGS ${tubeEnd
 fc_bad_input_case(HugeCoordinates INPUT huge-coordinates.vtp EXPECT "[a-z]"
   ARGS --inlet 1e30,0,0 --outlet 1e30,0,20)
 fc_bad_input_case(SelfIntersecting INPUT self-intersecting.stl EXPECT "intersect" ARGS ${tubeEndpoints})
+# Without the check, TetGen meets the crossing itself (and may crash, in its
+# own process): still an error naming the self-intersection.
+fc_bad_input_case(SelfIntersectingUnchecked INPUT self-intersecting.stl EXPECT "intersect"
+  ARGS ${tubeEndpoints} --no-intersection-check)
 fc_bad_input_case(NonManifold INPUT non-manifold.stl EXPECT "manifold" ARGS ${tubeEndpoints})
 fc_bad_input_case(TwoComponents INPUT two-components.stl EXPECT "component" ARGS ${tubeEndpoints})
 fc_bad_input_case(HoleInWall INPUT hole-in-wall.stl EXPECT "[a-z]" ARGS ${tubeEndpoints})
@@ -123,7 +127,7 @@ if(commandLineSource MATCHES "max-memory")
 endif()
 
 # Whole-tool runs: determinism, no lost results, batch.
-foreach(check determinism rerun interrupt batch)
+foreach(check determinism rerun interrupt tetgen-crash batch)
   add_test(NAME Reliability.${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ReliabilityRuns.sh ${check} $<TARGET_FILE:flowcenterline>
       ${corpus} ${scratch}/${check})

@@ -9,6 +9,10 @@
 #              result byte for byte as it was, and no temporary files
 # interrupt    SIGINT in the middle of a run (while solving the flow): exit 4, the earlier result
 #              untouched, no temporary files
+# tetgen-crash TetGen crashing in flowcenterline-tetgen (forced with
+#              FLOWCENTERLINE_TETGEN_TEST_CRASH=1): exit 3 with a message that
+#              says so, the earlier result untouched, no temporary files (also
+#              in TMPDIR); the same through batch
 # batch        three cases, one bad: the batch continues, the summary says
 #              which failed and why, and a second run redoes only that one
 set -uo pipefail
@@ -79,6 +83,25 @@ interrupt)
   diff "$work/before.sha256" "$work/after.sha256" || fail "an interrupted run changed the earlier result"
   no_temporaries "$work"
   echo "interrupted run left the earlier result unchanged"
+  ;;
+tetgen-crash)
+  "$tool" extract "$tube" "${tubeEnds[@]}" -o "$work/out" --quiet || fail "first run failed"
+  snapshot "$work/out" > "$work/before.sha256"
+  mkdir -p "$work/tmp"
+  TMPDIR="$work/tmp" FLOWCENTERLINE_TETGEN_TEST_CRASH=1 \
+    "$tool" extract "$tube" "${tubeEnds[@]}" -o "$work/out" --quiet 2> "$work/err.txt"
+  status=$?
+  cat "$work/err.txt"
+  [ "$status" -eq 3 ] || fail "the run whose TetGen crashed exited $status, expected 3"
+  grep -q "^flowcenterline: .*TetGen crashed on this surface" "$work/err.txt" || fail "no message saying TetGen crashed"
+  snapshot "$work/out" > "$work/after.sha256"
+  diff "$work/before.sha256" "$work/after.sha256" || fail "the failed run changed the earlier result"
+  no_temporaries "$work"
+  [ -z "$(ls -A "$work/tmp")" ] || fail "TetGen's temporary files left in TMPDIR: $(ls -A "$work/tmp")"
+  # In process (--in-process-tetgen) the helper is not used: the same run succeeds.
+  FLOWCENTERLINE_TETGEN_TEST_CRASH=1 "$tool" extract "$tube" "${tubeEnds[@]}" --in-process-tetgen \
+    -o "$work/in-process" --quiet || fail "the in-process run failed"
+  echo "a TetGen crash is exit 3 with a message; the earlier result is unchanged"
   ;;
 batch)
   y="$work/y.stl"
