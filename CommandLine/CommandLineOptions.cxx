@@ -110,8 +110,8 @@ Mesh:
   --max-edge MM            upper bound on edge lengths, mm (default: none)
   --no-intersection-check  skip the self-intersection check before meshing (~30 ms on a 50k-triangle
                            surface): a crossing surface then fails later and may name no place
-  --in-process-tetgen      run TetGen in this process instead of in flowcenterline-tetgen (a few per cent
-                           faster; a TetGen crash then ends the run without an error message)
+  --in-process-tetgen      run TetGen in this process, not in flowcenterline-tetgen beside this program
+                           (no measurable gain; a TetGen crash then ends the run with no error message)
   --keep-fine-surface      mesh a surface much finer than the mesh size as it is (slower) instead of
                            decimating it toward the mesh size, within 5 % of the thinnest radius
   --max-memory SIZE        refuse a run whose mesh would need more (e.g. 8G, 512M; default half the RAM)

@@ -71,9 +71,9 @@ qFlowCenterlineParametersWidget::qFlowCenterlineParametersWidget(QWidget* parent
   form->addRow(tr("Mesh cells across:"), this->CellsAcross);
 
   this->IntersectionCheck = new QCheckBox(tr("Check self-intersections"));
-  this->IntersectionCheck->setToolTip(tr("Look for self-intersecting triangles before meshing. Switch off "
-                                         "only for surfaces known to be clean: TetGen crashes on a "
-                                         "self-intersecting surface."));
+  this->IntersectionCheck->setToolTip(tr("Look for self-intersecting triangles before meshing and name a "
+                                         "point where the surface crosses itself. Without it such a surface "
+                                         "still fails, with an error from the mesher, a little later."));
   form->addRow(QString(), this->IntersectionCheck);
 
   this->FlowModel = new QComboBox;

@@ -36,9 +36,10 @@ struct MeshParameters {
   // process (no TetGenExecutable) TetGen 1.5 may crash the program instead.
   bool CheckSelfIntersections = true;
   // The flowcenterline-tetgen helper that runs TetGen in a process of its own
-  // (TetGenRunner.h), so that a TetGen crash is an error, not the end of the
-  // program; FindTetGenExecutableBeside() finds it. Empty: TetGen runs in this
-  // process (a few per cent faster; what the library does by default).
+  // (TetGenRunner.h; TetGenExecutable.h finds it), so that a TetGen crash is
+  // an error, not the end of the program. Empty: TetGen runs in this process
+  // (the library's default). The helper costs about 10 ms of CPU on the aorta
+  // (its start, 0.4 MB of input, 2.2 MB of mesh), within the noise of a run.
   std::string TetGenExecutable;
   // Stop the helper after this many seconds; 0: no limit.
   double TetGenTimeoutSeconds = 0;

@@ -242,9 +242,18 @@ void RunInHelper(const std::string& switches, tetgenio& in, tetgenio& out, const
     }
     case vtksysProcess_State_Exception:
     {
-      progress.Check(); // Ctrl-C reaches the helper too: that is a cancel, not a crash
+      progress.Check();
+      if (vtksysProcess_GetExitException(process) == vtksysProcess_Exception_Interrupt)
+      {
+        throw Cancelled(); // Ctrl-C in a terminal reaches the helper too
+      }
+      // vtksys says "Segmentation fault", "Subprocess aborted", "Subprocess killed"...
       const std::string how = vtksysProcess_GetExceptionString(process);
-      if (how.find("Kill") != std::string::npos)
+      if (how.find("terminated") != std::string::npos)
+      {
+        throw ComputeError("Tetrahedral meshing failed: TetGen was stopped from outside (" + how + ")");
+      }
+      if (how.find("killed") != std::string::npos)
       {
         throw ComputeError("Tetrahedral meshing failed: TetGen was killed (" + how +
           "), most likely by the system for want of memory (the mesh is too fine; lower CellsAcrossDiameter)");
