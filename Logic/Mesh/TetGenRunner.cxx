@@ -7,6 +7,7 @@
 #include <vtksys/Process.h>
 
 #include <array>
+#include <csignal>
 #include <filesystem>
 #include <new>
 #include <random>
@@ -116,6 +117,44 @@ private:
   vtksysProcess* Process;
 };
 
+// vtksys on UNIX replaces this process's SIGINT and SIGTERM handlers while a
+// child runs (with one that waits for every child and then dies of the
+// signal) and restores them wrongly afterwards (SIGTERM to the default).
+// This keeps the program's own: the tool's Ctrl-C stays a cancel, Slicer's
+// handlers stay as they were. It must outlive the ChildProcess.
+class KeepSignalHandlers {
+public:
+  KeepSignalHandlers() : Interrupt(Query(SIGINT)), Terminate(Query(SIGTERM)) {}
+  ~KeepSignalHandlers() { this->Restore(); }
+  KeepSignalHandlers(const KeepSignalHandlers&) = delete;
+  KeepSignalHandlers& operator=(const KeepSignalHandlers&) = delete;
+  void Restore() const
+  {
+    if (this->Interrupt != SIG_ERR)
+    {
+      std::signal(SIGINT, this->Interrupt);
+    }
+    if (this->Terminate != SIG_ERR)
+    {
+      std::signal(SIGTERM, this->Terminate);
+    }
+  }
+
+private:
+  using Handler = void (*)(int);
+  static Handler Query(int signal)
+  {
+    const Handler current = std::signal(signal, SIG_IGN);
+    if (current != SIG_ERR)
+    {
+      std::signal(signal, current);
+    }
+    return current;
+  }
+  Handler Interrupt;
+  Handler Terminate;
+};
+
 // The last line the child printed, for messages.
 std::string LastLine(const std::string& log)
 {
@@ -177,6 +216,7 @@ void RunInHelper(const std::string& switches, tetgenio& in, tetgenio& out, const
   WriteTetGenInput(inputFile, switches, in);
   progress.Check();
 
+  const KeepSignalHandlers signalHandlers;
   ChildProcess child;
   vtksysProcess* process = child.Get();
   const char* command[] = { helper.Executable.c_str(), inputFile.c_str(), outputFile.c_str(), nullptr };
@@ -187,6 +227,7 @@ void RunInHelper(const std::string& switches, tetgenio& in, tetgenio& out, const
     vtksysProcess_SetTimeout(process, helper.TimeoutSeconds);
   }
   vtksysProcess_Execute(process);
+  signalHandlers.Restore();
 
   // Whatever the helper prints (TetGen's complaints), the last few kB.
   std::string log;
@@ -211,6 +252,7 @@ void RunInHelper(const std::string& switches, tetgenio& in, tetgenio& out, const
     progress.Check(); // a cancel kills the helper (~ChildProcess)
   }
   vtksysProcess_WaitForExit(process, nullptr);
+  signalHandlers.Restore();
 
   const std::string said = LastLine(log);
   switch (vtksysProcess_GetState(process))

@@ -12,7 +12,7 @@
 # tetgen-crash TetGen crashing in flowcenterline-tetgen (forced with
 #              FLOWCENTERLINE_TETGEN_TEST_CRASH=1): exit 3 with a message that
 #              says so, the earlier result untouched, no temporary files (also
-#              in TMPDIR); the same through batch
+#              in TMPDIR); Ctrl-C while TetGen runs: exit 4, nothing left
 # batch        three cases, one bad: the batch continues, the summary says
 #              which failed and why, and a second run redoes only that one
 set -uo pipefail
@@ -98,6 +98,23 @@ tetgen-crash)
   diff "$work/before.sha256" "$work/after.sha256" || fail "the failed run changed the earlier result"
   no_temporaries "$work"
   [ -z "$(ls -A "$work/tmp")" ] || fail "TetGen's temporary files left in TMPDIR: $(ls -A "$work/tmp")"
+  # Ctrl-C while TetGen runs (the terminal signals the tool and its helper):
+  # exit 4, the earlier result untouched, TetGen's files removed.
+  TMPDIR="$work/tmp" "$tool" extract "$tube" "${tubeEnds[@]}" --cells-across 12 -o "$work/out" 2> "$work/err.txt" &
+  pid=$!
+  for _ in $(seq 1 1200); do
+    grep -q "TetGen -" "$work/err.txt" 2>/dev/null && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  kill -INT $(pgrep -P "$pid") "$pid" 2>/dev/null
+  wait "$pid"
+  status=$?
+  tail -2 "$work/err.txt"
+  [ "$status" -eq 4 ] || fail "the run interrupted in TetGen exited $status, expected 4"
+  snapshot "$work/out" > "$work/after.sha256"
+  diff "$work/before.sha256" "$work/after.sha256" || fail "the interrupted run changed the earlier result"
+  [ -z "$(ls -A "$work/tmp")" ] || fail "TetGen's temporary files left in TMPDIR after Ctrl-C: $(ls -A "$work/tmp")"
   # In process (--in-process-tetgen) the helper is not used: the same run succeeds.
   FLOWCENTERLINE_TETGEN_TEST_CRASH=1 "$tool" extract "$tube" "${tubeEnds[@]}" --in-process-tetgen \
     -o "$work/in-process" --quiet || fail "the in-process run failed"
