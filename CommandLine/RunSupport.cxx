@@ -145,6 +145,10 @@ void ConnectPipeline(FlowCenterlinePipeline& pipeline, const CommandLineOptions&
   auto last = std::make_shared<std::string>();
   auto lastFraction = std::make_shared<double>(-1);
   const bool quiet = options.Quiet;
+  if (!quiet && !options.TetGenNote.empty())
+  {
+    std::fprintf(stderr, "note: %s\n", options.TetGenNote.c_str());
+  }
   pipeline.SetProgressCallback([&pipeline, last, lastFraction, quiet](
                                  const std::string& stage, double fraction, const std::string& detail) {
     if (InterruptRequested)

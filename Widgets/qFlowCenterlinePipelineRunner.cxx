@@ -4,6 +4,8 @@
 #include "IsobarLevels.h"
 #include "IsobarPolyData.h"
 #include "MarchingTetrahedra.h"
+#include "TetGenExecutable.h"
+#include <QCoreApplication>
 
 #include <QPointer>
 #include <QThread>
@@ -52,6 +54,10 @@ qFlowCenterlinePipelineRunner::qFlowCenterlinePipelineRunner(QObject* parent)
   this->ProgressTimer->setSingleShot(true);
   connect(this->ProgressTimer, &QTimer::timeout, this, &qFlowCenterlinePipelineRunner::deliverProgress);
   this->ProgressClock.start();
+  if (QCoreApplication::instance())
+  {
+    this->TetGenExecutable = fc::FindTetGenExecutableBeside(QCoreApplication::applicationFilePath().toStdString());
+  }
 }
 
 qFlowCenterlinePipelineRunner::~qFlowCenterlinePipelineRunner()
@@ -117,8 +123,13 @@ bool qFlowCenterlinePipelineRunner::start(vtkPolyData* surface, const fc::Pipeli
       Qt::QueuedConnection);
   });
 
+  fc::PipelineParameters runParameters = parameters;
+  if (runParameters.Mesh.TetGenExecutable.empty())
+  {
+    runParameters.Mesh.TetGenExecutable = this->TetGenExecutable;
+  }
   const fc::MessagePointFrame frame = this->MessageFrame;
-  this->Thread = QThread::create([self, pipeline, copy, parameters, isobarLevels, cancelRequested, frame]() {
+  this->Thread = QThread::create([self, pipeline, copy, parameters = runParameters, isobarLevels, cancelRequested, frame]() {
     const fc::ScopedMessagePointFrame messageFrame(frame);
     Outcome outcome = Outcome::Succeeded;
     QString message;

@@ -118,7 +118,8 @@ int Run(int argc, char** argv)
   const bool keepFolder = !outputFolder.empty();
   const fs::path folder = keepFolder ? fs::u8path(outputFolder)
                                      : fs::temp_directory_path() / fs::u8path("FlowCenterlineCLI-" + std::to_string(std::hash<std::string>()(positional[1])));
-  std::vector<std::string> arguments = { "flowcenterline", "extract", positional[0] };
+  // argv[0] as ours: flowcenterline-tetgen is looked for beside this program.
+  std::vector<std::string> arguments = { argv[0], "extract", positional[0] };
   arguments.insert(arguments.end(), flags.begin(), flags.end());
   arguments.insert(arguments.end(), { "-o", folder.u8string() });
   std::vector<char*> extractArgv;
