@@ -7,6 +7,8 @@ add_library(FlowCenterlinePhantoms STATIC
   PhantomModifiers.cxx
   NamedPhantoms.cxx
   LabelmapPhantoms.cxx
+  MarchingCubesPhantoms.cxx
+  OpenEndPhantoms.cxx
 )
 target_include_directories(FlowCenterlinePhantoms PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
