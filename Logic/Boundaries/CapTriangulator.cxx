@@ -217,6 +217,41 @@ void MakeDelaunay(const std::vector<Point>& points, std::vector<Triangle>& trian
 }
 
 // Ear clipping, for rims that are not star-shaped about their centroid.
+// Splits triangles larger than an equilateral triangle of edge edgeLength
+// (by more than half) at their centroids, flipping to Delaunay and relaxing
+// the new points after each round.
+void RefineLargeTriangles(std::vector<Point>& points, std::vector<Triangle>& triangles, int rimSize, double edgeLength)
+{
+  const double largest = 1.5 * 0.433 * edgeLength * edgeLength;
+  for (int round = 0; round < 16; ++round)
+  {
+    std::vector<Triangle> refined;
+    bool split = false;
+    for (const Triangle& t : triangles)
+    {
+      const double area = 0.5 * Orient2D(points[t[0]], points[t[1]], points[t[2]]);
+      if (area <= largest)
+      {
+        refined.push_back(t);
+        continue;
+      }
+      const int c = static_cast<int>(points.size());
+      points.push_back((points[t[0]] + points[t[1]] + points[t[2]]) / 3.0);
+      refined.push_back({ t[0], t[1], c });
+      refined.push_back({ t[1], t[2], c });
+      refined.push_back({ t[2], t[0], c });
+      split = true;
+    }
+    triangles.swap(refined);
+    if (!split)
+    {
+      break;
+    }
+    MakeDelaunay(points, triangles, rimSize);
+    Relax(points, triangles, rimSize, 3);
+  }
+}
+
 bool EarClip(const std::vector<Point>& points, int n, std::vector<Triangle>& triangles)
 {
   std::vector<int> remaining(n);
@@ -402,6 +437,10 @@ CapTriangulation TriangulateCap(const std::vector<Eigen::Vector3d>& rim)
     {
       return cap;
     }
+    // Ear clipping adds no points: a jagged rim (a marching-cubes face, a
+    // staircase) would be spanned by long slivers. Split the large triangles
+    // at their centroids until they have about the rim's edge length.
+    RefineLargeTriangles(points, triangles, n, edgeLength);
   }
 
   // Relax and flip, twice: the rings' points settle, the edges become Delaunay.

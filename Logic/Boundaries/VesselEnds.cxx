@@ -1,5 +1,6 @@
 #include "VesselEnds.h"
 #include "Errors.h"
+#include "FlatEnd.h"
 #include "SurfaceCheck.h"
 #include "TriangleMesh.h"
 
@@ -183,7 +184,7 @@ std::vector<VesselEnd> FindOpenEnds(vtkPolyData* surface)
 
 std::vector<VesselEnd> FindClosedSurfaceEnds(vtkPolyData* surface, const Progress& progress)
 {
-  const TriangleMesh mesh = TriangleMesh::FromPolyData(surface);
+  TriangleMesh mesh = TriangleMesh::FromPolyData(surface);
   const int n = static_cast<int>(mesh.Points.size());
   if (mesh.Triangles.empty() || n < 4)
   {
@@ -283,8 +284,35 @@ std::vector<VesselEnd> FindClosedSurfaceEnds(vtkPolyData* surface, const Progres
     end.Radius = radius;
     end.Center = center;
   };
+  // A tip that is a flat face (marching cubes, a cropped segmentation): the
+  // endpoint goes to the face's centre, the end's size is the face's.
+  if (mesh.SignedVolume() < 0)
+  {
+    mesh.Flip();
+  }
+  const std::vector<std::vector<int>> pointTriangles = mesh.PointTriangles();
+  double edgeSum = 0;
+  for (const auto& t : mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edgeSum += (mesh.Points[t[(k + 1) % 3]] - mesh.Points[t[k]]).norm();
+    }
+  }
+  const double meanEdge = edgeSum / (3.0 * mesh.Triangles.size());
+  auto measureFlatOrRound = [&](int tip, VesselEnd& end) {
+    measure(tip, end);
+    // The tip of an oblique or rough end can lie on the wall beside the face.
+    const FlatEnd flat = FindFlatEnd(mesh, pointTriangles, mesh.Points[tip], std::max(3 * meanEdge, 0.6 * end.Radius));
+    if (flat.Found)
+    {
+      end.Point = flat.Center;
+      end.Center = flat.Center;
+      end.Radius = flat.Radius;
+    }
+  };
   VesselEnd first;
-  measure(extreme, first);
+  measureFlatOrRound(extreme, first);
   ends.push_back(first);
   for (const auto& maximum : maxima)
   {
@@ -294,7 +322,7 @@ std::vector<VesselEnd> FindClosedSurfaceEnds(vtkPolyData* surface, const Progres
       continue;
     }
     VesselEnd end;
-    measure(maximum.first, end);
+    measureFlatOrRound(maximum.first, end);
     if (maximum.second <= 1.5 * end.Radius)
     {
       continue; // a bump on the wall or a stub, not a vessel end
