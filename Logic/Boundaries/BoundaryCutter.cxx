@@ -1,8 +1,10 @@
 #include "BoundaryCutter.h"
 
 #include "CapTriangulator.h"
+#include "FlatEnd.h"
 #include "PlaneCut.h"
 #include "RimCleanup.h"
+#include "RimTrim.h"
 #include "SurfaceCheck.h"
 #include "TriangleMesh.h"
 
@@ -128,6 +130,55 @@ void AddCap(TriangleMesh& mesh, std::vector<int> rim, int label, const std::stri
   }
 }
 
+void RemoveTriangles(TriangleMesh& mesh, const std::set<int>& removed)
+{
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> labels;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    if (!removed.count(t))
+    {
+      triangles.push_back(mesh.Triangles[t]);
+      labels.push_back(mesh.Labels[t]);
+    }
+  }
+  mesh.Triangles.swap(triangles);
+  mesh.Labels.swap(labels);
+}
+
+// An open end: a flat cap on its rim when the rim is about planar and the cap
+// stays clear of the wall; otherwise the end is trimmed back to a plane cut
+// across the vessel just inside the rim, and that section is capped.
+void CapOpenEnd(TriangleMesh& mesh, const std::vector<int>& rim, int label, const std::string& who,
+  const Progress& progress, Eigen::Vector3d* center, double* radius)
+{
+  Eigen::Vector3d where;
+  if (RimWarp(mesh, rim) <= 0.1)
+  {
+    TriangleMesh capped = mesh;
+    AddCap(capped, rim, label, who, center, radius);
+    if (!CapCrossesWall(capped, label, &where))
+    {
+      mesh = std::move(capped);
+      return;
+    }
+  }
+  const std::vector<int> trimmed = TrimOpenEnd(mesh, rim, progress);
+  if (trimmed.empty())
+  {
+    AddCap(mesh, rim, label, who, center, radius);
+  }
+  else
+  {
+    AddCap(mesh, trimmed, label, who, center, radius);
+  }
+  if (CapCrossesWall(mesh, label, &where))
+  {
+    throw InputError(who + ": the open end there could not be closed without its cap crossing the vessel wall (near " +
+      FormatPoint(where.data()) + "); trim the surface there to a cleaner cut across the vessel");
+  }
+}
+
 // Mean edge length of the triangles within radius of p (all when too few).
 double LocalEdgeLength(const TriangleMesh& mesh, const Eigen::Vector3d& p, double radius, double fallback)
 {
@@ -183,6 +234,7 @@ public:
   PlaneCutTrial Find(const Eigen::Vector3d& tipPoint, int seed)
   {
     this->Seed = seed;
+    this->TipPoint = tipPoint;
     this->EdgeLength = LocalEdgeLength(this->Mesh, tipPoint, 4 * this->MeanEdgeLength, this->MeanEdgeLength);
     this->SnapTolerance = 0.2 * this->EdgeLength;
     this->MaxRegion = std::max(10, this->Mesh.NumberOfTriangles() / 2);
@@ -319,6 +371,23 @@ private:
       plane.Origin = (level + shift * this->SnapTolerance) * outward;
       trial = TryPlaneCut(this->Mesh, this->PointTriangles, plane, this->Seed, this->SnapTolerance, this->MaxRegion);
     }
+    // Marching-cubes surfaces have whole rows of points on grid planes; a
+    // plane a little tilted about the tip's axis leaves them.
+    const Eigen::Vector3d pivot = this->TipPoint - (this->TipPoint.dot(outward) - level) * outward;
+    const Eigen::Vector3d u = outward.unitOrthogonal(), w = outward.cross(u);
+    for (double degrees : { 2.0, -2.0, 4.0, -4.0 })
+    {
+      for (const Eigen::Vector3d& about : { u, w })
+      {
+        if (trial.Valid || trial.Problem.find("lies in the cutting plane") == std::string::npos)
+        {
+          break;
+        }
+        plane.Normal = Eigen::AngleAxisd(degrees * M_PI / 180.0, about) * outward;
+        plane.Origin = pivot + 0.5 * this->SnapTolerance * plane.Normal;
+        trial = TryPlaneCut(this->Mesh, this->PointTriangles, plane, this->Seed, this->SnapTolerance, this->MaxRegion);
+      }
+    }
     if (!trial.Valid)
     {
       this->LastProblem = trial.Problem;
@@ -349,6 +418,7 @@ private:
   double MeanEdgeLength;
   const Progress& ProgressReporter;
   int Seed = -1;
+  Eigen::Vector3d TipPoint = Eigen::Vector3d::Zero();
   double EdgeLength = 1;
   double SnapTolerance = 0.1;
   int MaxRegion = 0;
@@ -413,6 +483,28 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
   {
     rims.push_back(DescribeRim(mesh, ids));
   }
+  // Orient an open input outward: closed by a fan at each rim, the surface
+  // must enclose a positive volume (trimming and cutting rely on it).
+  if (!closedInput)
+  {
+    double volume = mesh.SignedVolume();
+    for (const Rim& rim : rims)
+    {
+      const size_t n = rim.Points.size();
+      for (size_t i = 0; i < n; ++i)
+      {
+        volume += rim.Centroid.dot(mesh.Points[rim.Points[(i + 1) % n]].cross(mesh.Points[rim.Points[i]])) / 6.0;
+      }
+    }
+    if (volume < 0)
+    {
+      mesh.Flip();
+      for (Rim& rim : rims)
+      {
+        std::reverse(rim.Points.begin(), rim.Points.end());
+      }
+    }
+  }
   std::vector<int> rimOfEndpoint(endpoints.size(), -1);
   std::vector<int> endpointOfRim(rims.size(), -1);
   for (size_t k = 0; k < endpoints.size(); ++k)
@@ -463,7 +555,7 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
     const std::string who = Describe(k, endpoints[k]);
     if (rimOfEndpoint[k] >= 0)
     {
-      AddCap(mesh, rims[rimOfEndpoint[k]].Points, label, who, &capCenter[k], &capRadius[k]);
+      CapOpenEnd(mesh, rims[rimOfEndpoint[k]].Points, label, who, progress, &capCenter[k], &capRadius[k]);
       continue;
     }
 
@@ -482,6 +574,30 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
         " are on the same vessel end: give one point per vessel end");
     }
     const std::vector<std::vector<int>> pointTriangles = mesh.PointTriangles();
+    // An end that is already flat (marching cubes, a cropped segmentation) is
+    // the cap: its face is re-triangulated, nothing of the vessel is cut away.
+    const double localEdge = LocalEdgeLength(mesh, nearest.Point, 4 * meanEdge, meanEdge);
+    const FlatEnd flat = FindFlatEnd(mesh, pointTriangles, nearest.Point, 3 * localEdge);
+    if (flat.Found)
+    {
+      if (nearest.Distance > std::max(flat.Radius, 2 * meanEdge))
+      {
+        throw InputError(who + " is " + Millimetres(nearest.Distance) + " from the surface, more than the radius of the "
+          "flat vessel end there (" + Millimetres(flat.Radius) + "): it must lie on or near the end of a vessel");
+      }
+      const std::set<int> face(flat.Triangles.begin(), flat.Triangles.end());
+      for (size_t j = k + 1; j < endpoints.size(); ++j)
+      {
+        if (rimOfEndpoint[j] < 0 && face.count(FindNearestSurfacePoint(mesh, endpoints[j]).Triangle))
+        {
+          throw InputError(who + " and " + Describe(j, endpoints[j]) +
+            " are on the same vessel end: give one point per vessel end");
+        }
+      }
+      RemoveTriangles(mesh, face);
+      AddCap(mesh, flat.Rim, label, who, &capCenter[k], &capRadius[k]);
+      continue;
+    }
     EndCutter cutter(mesh, pointTriangles, meanEdge, progress);
     const PlaneCutTrial cut = cutter.Find(nearest.Point, nearest.Triangle);
     if (!cut.Valid)

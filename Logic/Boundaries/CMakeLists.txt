@@ -1,8 +1,10 @@
 add_library(FlowCenterlineBoundaries STATIC
   BoundaryCutter.cxx
   CapTriangulator.cxx
+  FlatEnd.cxx
   PlaneCut.cxx
   RimCleanup.cxx
+  RimTrim.cxx
   TriangleMesh.cxx
   VesselEnds.cxx
   VesselInput.cxx
