@@ -595,6 +595,12 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
         }
       }
       RemoveTriangles(mesh, face);
+      // Onto the face's plane exactly (a decimated face is planar only to a
+      // small fraction of its edges), so that the cap is flat.
+      for (int v : flat.Rim)
+      {
+        mesh.Points[v] -= (mesh.Points[v] - flat.Center).dot(flat.Normal) * flat.Normal;
+      }
       AddCap(mesh, flat.Rim, label, who, &capCenter[k], &capRadius[k]);
       continue;
     }

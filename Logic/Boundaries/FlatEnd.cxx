@@ -157,8 +157,9 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     const auto& tri = mesh.Triangles[t];
-    const double d = std::min({ (mesh.Points[tri[0]] - p).norm(), (mesh.Points[tri[1]] - p).norm(),
-      (mesh.Points[tri[2]] - p).norm() });
+    // Distance to the triangle, not its corners: a decimated face is a few
+    // large triangles.
+    const double d = (ClosestPointOnTriangle(p, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - p).norm();
     if (d > searchRadius || mesh.Labels[t] != WallId)
     {
       continue;
@@ -259,32 +260,36 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
   // A vessel end spans the vessel: the section parallel to the face a little
   // further in is about as wide as the face (a patch on the side of a vessel
   // gives a long section, a flat spot on a rounded tip a much wider one).
-  // A section that cannot be made (a branch right behind the face) does not
-  // count against it.
+  // A section that cannot be made (a branch right behind the face, long
+  // decimated triangles lying in every plane tried) does not count against
+  // it: the face is planar, round and bounded by one loop.
   // The deeper section decides; the marching-cubes chamfer shrinks a face by
   // up to a third of the radius on a coarse grid.
   bool sectionSeen = false, spans = false;
+  // A plane parallel to a grid-aligned face can meet rows of marching-cubes
+  // points on a grid plane: it is moved by fractions of an edge.
   for (double depth : { 1.0, 0.5 })
   {
-    CutPlane plane;
-    plane.Normal = end.Normal;
-    plane.Origin = end.Center - depth * end.Radius * end.Normal;
-    const PlaneCutTrial trial = TryPlaneCut(mesh, pointTriangles, plane, face.front(), 0.2 * edgeLength,
-      std::max(10, mesh.NumberOfTriangles() / 2));
-    if (!trial.Valid)
+    for (double shift : { 0.0, 0.37, -0.29, 0.71 })
     {
-      continue;
+      CutPlane plane;
+      plane.Normal = end.Normal;
+      plane.Origin = end.Center - (depth * end.Radius + shift * edgeLength) * end.Normal;
+      const PlaneCutTrial trial = TryPlaneCut(mesh, pointTriangles, plane, face.front(), 0.2 * edgeLength,
+        std::max(10, mesh.NumberOfTriangles() / 2));
+      if (trial.Valid)
+      {
+        sectionSeen = true;
+        spans = end.Radius >= 0.45 * trial.LoopRadius && trial.LoopMaxRadius <= 2.5 * trial.LoopRadius;
+        break;
+      }
     }
-    sectionSeen = true;
-    spans = end.Radius >= 0.45 * trial.LoopRadius && trial.LoopMaxRadius <= 2.5 * trial.LoopRadius;
-    break;
+    if (sectionSeen)
+    {
+      break;
+    }
   }
   if (sectionSeen && !spans)
-  {
-    return best;
-  }
-  // Without any section, ask at least for a face wider than a few triangles.
-  if (!sectionSeen && end.Radius < 3 * edgeLength)
   {
     return best;
   }

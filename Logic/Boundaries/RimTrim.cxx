@@ -244,26 +244,17 @@ std::vector<int> TrimOpenEnd(TriangleMesh& mesh, const std::vector<int>& rim, co
     }
     return trial;
   };
-  // The axis from the centroids of two sections inside the rim.
-  for (int round = 0; round < 4; ++round)
+  // The axis from the centroids of two sections just inside the rim: one
+  // round only, close to the rim, so that on a bend the estimate stays the
+  // tangent there instead of walking along the bend.
   {
     const double top = deepest(outward);
-    const PlaneCutTrial s1 = cut(outward, top - std::max(0.5 * radius, 2 * edge));
-    const PlaneCutTrial s2 = cut(outward, top - std::max(1.5 * radius, 4 * edge));
-    if (!s1.Valid || !s2.Valid)
-    {
-      break;
-    }
+    const PlaneCutTrial s1 = cut(outward, top - std::max(0.25 * radius, 2 * edge));
+    const PlaneCutTrial s2 = cut(outward, top - std::max(0.75 * radius, 4 * edge));
     const Eigen::Vector3d axis = s1.LoopCentroid - s2.LoopCentroid;
-    if (!(axis.norm() > 1e-9 * radius))
+    if (s1.Valid && s2.Valid && axis.norm() > 1e-9 * radius && axis.normalized().dot(outward) > std::cos(M_PI / 6))
     {
-      break;
-    }
-    const double change = std::acos(std::clamp(axis.normalized().dot(outward), -1.0, 1.0));
-    outward = axis.normalized();
-    if (change < M_PI / 180.0)
-    {
-      break;
+      outward = axis.normalized();
     }
   }
   const double top = deepest(outward);

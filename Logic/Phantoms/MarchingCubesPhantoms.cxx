@@ -33,8 +33,9 @@ struct EndCrop {
   double Reach = 0;
 };
 
-// Sum of random plane waves with unit variance: smooth roughness on the
-// scale of the radius.
+// Sum of random plane waves with unit variance: a rough wall, bumps a third
+// to half a radius wide (not a bent vessel: the lumen's centre stays near the
+// analytic axis; not finer, or bumps come loose as specks on the grid).
 class SmoothNoise {
 public:
   SmoothNoise(double radius, unsigned int seed)
@@ -42,11 +43,11 @@ public:
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     std::normal_distribution<double> gaussian(0.0, 1.0);
-    for (int k = 0; k < 24; ++k)
+    for (int k = 0; k < 48; ++k)
     {
       Eigen::Vector3d direction(gaussian(random), gaussian(random), gaussian(random));
       direction.normalize();
-      const double wavelength = radius * (1.5 + 2.5 * uniform(random));
+      const double wavelength = radius * (0.35 + 0.25 * uniform(random));
       this->Waves.push_back(direction * (2 * M_PI / wavelength));
       this->Phases.push_back(2 * M_PI * uniform(random));
     }

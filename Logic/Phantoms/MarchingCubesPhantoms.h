@@ -16,7 +16,7 @@ namespace fc {
 struct MarchingCubesOptions {
   double Spacing = 0.2;                            // grid spacing in mm
   Eigen::Matrix3d Rotation = Eigen::Matrix3d::Identity(); // applied to the vessel before sampling
-  double NoiseSigma = 0;                           // wall roughness (mm): a smooth random radius change
+  double NoiseSigma = 0;                           // wall roughness (mm): random bumps 0.35-0.6 R wide
   unsigned int Seed = 1;
 };
 

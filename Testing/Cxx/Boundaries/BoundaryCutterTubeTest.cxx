@@ -1,4 +1,4 @@
-// Cutting and capping straight tubes with flat, round and open ends, a
+// Cutting and capping straight tubes with flat (kept as caps), round and open ends, a
 // U-shaped tube whose two ends lie in one plane, progress and cancellation.
 #include "BoundaryCutter.h"
 #include "CappedSurfaceChecks.h"
@@ -7,6 +7,7 @@
 #include "TestingMacros.h"
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 
 namespace {
@@ -56,7 +57,8 @@ int main()
   // same area as the rings' to within a fraction of a percent.
   const double polygonArea = 0.5 * 32 * Radius * Radius * std::sin(2 * M_PI / 32);
 
-  // Flat ends, points at the cap centres: cut a little inside each end.
+  // Flat ends, points at the cap centres: the flat ends already are the caps
+  // (issue 13), nothing is cut away.
   {
     vtkSmartPointer<vtkPolyData> tube = fctest::MakeTube(Radius, Length, fctest::TubeEnd::Flat, frame);
     const fc::CappedSurface capped =
@@ -65,9 +67,9 @@ int main()
       return EXIT_FAILURE;
     const double inletDepth = (capped.Boundaries[0].Center - frame.Origin).dot(frame.Axis);
     const double outletDepth = Length - (capped.Boundaries[1].Center - frame.Origin).dot(frame.Axis);
-    std::printf("cut depths %.2f and %.2f mm\n", inletDepth, outletDepth);
-    FC_CHECK(inletDepth > 0.2 * Radius && inletDepth < 1.5 * Radius);
-    FC_CHECK(outletDepth > 0.2 * Radius && outletDepth < 1.5 * Radius);
+    std::printf("cut depths %.2g and %.2g mm\n", inletDepth, outletDepth);
+    FC_CHECK(std::fabs(inletDepth) < 1e-6 * Radius);
+    FC_CHECK(std::fabs(outletDepth) < 1e-6 * Radius);
   }
 
   // Flat ends, points off centre on the caps, and a coarser tube.
@@ -105,7 +107,7 @@ int main()
     FC_CHECK(wall == tube->GetNumberOfPolys());
   }
 
-  // A U whose two ends share a plane: cutting one end must leave the other alone.
+  // A U whose two flat ends share a plane: capping one end must leave the other alone.
   {
     const double radius = 2.0;
     vtkSmartPointer<vtkPolyData> u = fctest::MakeUTube(radius, 20.0);
@@ -121,7 +123,7 @@ int main()
       FC_CHECK_NEAR(b.Area, area, 0.04 * area);
       FC_CHECK(b.Normal.z() > std::cos(M_PI / 180.0));
       FC_CHECK_NEAR(std::abs(b.Center.x()), 4.0, 0.05 * radius);
-      FC_CHECK(b.Center.z() > 20 - 1.5 * radius && b.Center.z() < 20);
+      FC_CHECK_NEAR(b.Center.z(), 20.0, 1e-6 * radius); // the flat ends are the caps (issue 13)
     }
   }
 

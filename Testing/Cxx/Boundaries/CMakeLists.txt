@@ -23,3 +23,11 @@ flowcenterline_add_test(VoxelizedPhantom03RTest SOURCES VoxelizedPhantomPipeline
 # Accuracy on the open-ended aorta: within 5 % of VMTK's mean radius.
 flowcenterline_add_test(AortaOpenEndsAccuracyTest SOURCES AortaOpenEndsAccuracyTest.cxx
   LIBRARIES FlowCenterlinePipeline VTK::IOXML)
+
+# Issue 13: flat marching-cubes ends used as caps, warped open rims trimmed.
+flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
+  LIBRARIES ${libraries} FlowCenterlinePhantoms ARGS crossing)
+foreach(part flat ragged)
+  add_test(NAME FlatAndRaggedEndsTest_${part} COMMAND FlatAndRaggedEndsTest ${part})
+  set_tests_properties(FlatAndRaggedEndsTest_${part} PROPERTIES TIMEOUT 300)
+endforeach()

@@ -21,3 +21,37 @@ endforeach()
 
 flowcenterline_add_test(PipelineAortaTest SOURCES PipelineAortaTest.cxx LIBRARIES FlowCenterlinePipeline)
 flowcenterline_add_test(PipelineTablesTest SOURCES PipelineTablesTest.cxx LIBRARIES FlowCenterlinePipeline)
+
+# Issue 13, item 1: marching-cubes vessels with flat, grid-aligned ends
+# (shape, grid spacing / R, angle of the grid to the vessel, noise / R, endpoints).
+set(flatEndCases
+  "straight 0.125 20 0 auto"
+  "straight 0.08 45 0 given"
+  "torus 0.125 20 0 given"
+  "torus 0.125 45 0.05 auto"
+  "y 0.125 0 0 given"
+  "y 0.125 20 0.05 given"
+  "y 0.125 45 0 auto"
+  "trifurcation 0.1 20 0 given"
+  "stenosis 0.05 0 0 given"
+  "stenosis 0.05 45 0.05 auto")
+flowcenterline_add_test(PipelineFlatEndsTest SOURCES PipelineFlatEndsTest.cxx LIBRARIES FlowCenterlinePipeline
+  ARGS straight 0.125 0 0 given)
+foreach(case IN LISTS flatEndCases)
+  string(REPLACE " " ";" arguments "${case}")
+  string(REPLACE " " "_" suffix "${case}")
+  add_test(NAME PipelineFlatEndsTest_${suffix} COMMAND PipelineFlatEndsTest ${arguments})
+  set_tests_properties(PipelineFlatEndsTest_${suffix} PROPERTIES TIMEOUT 300)
+endforeach()
+
+# Issue 13, item 2: open surfaces with tilted, warped and saw-tooth rims
+# (shape, rim, angle of the grid to the vessel).
+flowcenterline_add_test(PipelineOpenRimsTest SOURCES PipelineOpenRimsTest.cxx LIBRARIES FlowCenterlinePipeline
+  ARGS straight tilted 0)
+foreach(case "straight warped 20" "straight sawtooth 0" "torus warped 0" "torus sawtooth 45" "torus tilted 20"
+    "y warped 20" "y sawtooth 0")
+  string(REPLACE " " ";" arguments "${case}")
+  string(REPLACE " " "_" suffix "${case}")
+  add_test(NAME PipelineOpenRimsTest_${suffix} COMMAND PipelineOpenRimsTest ${arguments})
+  set_tests_properties(PipelineOpenRimsTest_${suffix} PROPERTIES TIMEOUT 300)
+endforeach()
