@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 
 namespace fc {
@@ -16,6 +17,7 @@ namespace {
 
 constexpr double MaxNormalAngleDegrees = 5;
 constexpr double PlaneToleranceOfEdge = 0.05;
+constexpr double MinRimTurnDegrees = 30;
 
 Eigen::Vector3d Centroid(const TriangleMesh& mesh, int t)
 {
@@ -256,6 +258,49 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
     return best;
   }
   const std::vector<int>& face = end.Triangles;
+
+  // An end meets the wall at an edge: the surface within a quarter of the
+  // face's radius outside its rim turns away from it (a marching-cubes
+  // chamfer and then the wall, 45 to 90 degrees), while a flat patch on a
+  // smooth wall (a decimated model) blends into it (10 degrees or so).
+  {
+    std::vector<char> inFace(mesh.Triangles.size(), 0);
+    for (int t : face)
+    {
+      inFace[t] = 1;
+    }
+    const double ring = std::max(0.25 * end.Radius, 1.5 * edgeLength);
+    double reach = 0;
+    for (int v : end.Rim)
+    {
+      reach = std::max(reach, (mesh.Points[v] - end.Center).norm());
+    }
+    double turn = 0, area = 0;
+    for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+    {
+      const Eigen::Vector3d c = Centroid(mesh, t);
+      if (inFace[t] || (c - end.Center).norm() > reach + ring)
+      {
+        continue;
+      }
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int v : end.Rim)
+      {
+        nearest = std::min(nearest, (mesh.Points[v] - c).norm());
+      }
+      if (nearest > ring)
+      {
+        continue;
+      }
+      const double a = mesh.TriangleArea(t);
+      turn += a * std::acos(std::clamp(mesh.TriangleNormal(t).dot(end.Normal), -1.0, 1.0));
+      area += a;
+    }
+    if (!(area > 0) || turn / area < MinRimTurnDegrees * M_PI / 180.0)
+    {
+      return best;
+    }
+  }
 
   // A vessel end spans the vessel: the section parallel to the face a little
   // further in is about as wide as the face (a patch on the side of a vessel

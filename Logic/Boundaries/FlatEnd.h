@@ -23,9 +23,11 @@ struct FlatEnd {
 
 // The largest planar face (normals within 5 degrees, points within 5 % of the
 // edge length of one plane) among the wall triangles within searchRadius of
-// p, kept when it is a vessel end: bounded by one loop, and as wide as the
-// vessel's section parallel to it a little further in (not a flat patch on
-// the wall, nor a small flat spot on a rounded tip). mesh must be oriented
+// p, kept when it is a vessel end: bounded by one loop, round, meeting the
+// wall at an edge (the surface just outside its rim turns by 30 degrees or
+// more on average), and as wide as the vessel's section parallel to it a little
+// further in when such a section can be made (not a flat patch on a smooth
+// wall, nor a small flat spot on a rounded tip). mesh must be oriented
 // outward.
 FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>>& pointTriangles,
   const Eigen::Vector3d& p, double searchRadius);

@@ -178,7 +178,7 @@ int main(int argc, char* argv[])
       s |= FlatEnds("torus", 0.125, 20, 0.06, false);
       s |= FlatEnds("stenosis", 0.1, 45, 0, true);
       s |= FlatEnds("y", 0.125, 0, 0, false);
-      s |= FlatEnds("y", 0.15, 45, 0.08, false);
+      s |= FlatEnds("y", 0.15, 45, 0.04, false);
       s |= FlatEnds("trifurcation", 0.1, 20, 0, false);
       return s;
     });
