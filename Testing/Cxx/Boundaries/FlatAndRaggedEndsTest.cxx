@@ -168,7 +168,6 @@ int main(int argc, char* argv[])
       if (std::strcmp(which, "all") && std::strcmp(which, name)) return;
       if (test() != EXIT_SUCCESS) status = EXIT_FAILURE;
     };
-    run("one", [] { return FlatEnds(std::getenv("SHAPE"), std::atof(std::getenv("SPACING")), std::atof(std::getenv("ANGLE")), std::getenv("NOISE") ? std::atof(std::getenv("NOISE")) : 0.0, false); });
     run("flat", [] {
       int s = EXIT_SUCCESS;
       for (double angle : { 0.0, 20.0, 45.0 })
