@@ -2,8 +2,10 @@ add_library(FlowCenterlineBoundaries STATIC
   BoundaryCutter.cxx
   CapTriangulator.cxx
   ModelFaces.cxx
+  FlatEnd.cxx
   PlaneCut.cxx
   RimCleanup.cxx
+  RimTrim.cxx
   TriangleMesh.cxx
   VesselEnds.cxx
   VesselInput.cxx
