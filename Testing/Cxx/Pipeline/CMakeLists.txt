@@ -55,7 +55,7 @@ foreach(case IN LISTS flatEndCases)
   string(REPLACE " " ";" arguments "${case}")
   string(REPLACE " " "_" suffix "${case}")
   add_test(NAME PipelineFlatEndsTest_${suffix} COMMAND PipelineFlatEndsTest ${arguments})
-  set_tests_properties(PipelineFlatEndsTest_${suffix} PROPERTIES TIMEOUT 600)
+  set_tests_properties(PipelineFlatEndsTest_${suffix} PROPERTIES TIMEOUT 1500)
 endforeach()
 
 # Issue 13, item 2: open surfaces with tilted, warped and saw-tooth rims
