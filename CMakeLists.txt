@@ -16,7 +16,7 @@ if(Slicer_DIR)
 (tetrahedral lumen mesh, finite-volume Stokes or Navier-Stokes flow, marching tetrahedra, branch tree, \
 Catmull-Rom splines), with Markups curves, measurements and a path export for catheter planning.")
   set(EXTENSION_ICONURL "https://raw.githubusercontent.com/SlicerFlowCenterline/SlicerFlowCenterline/main/Resources/Icons/FlowCenterline.png")
-  set(EXTENSION_SCREENSHOTURLS "https://raw.githubusercontent.com/SlicerFlowCenterline/SlicerFlowCenterline/main/Resources/Screenshots/FlowCenterline-aorta.png")
+  set(EXTENSION_SCREENSHOTURLS "https://raw.githubusercontent.com/SlicerFlowCenterline/SlicerFlowCenterline/main/Resources/Screenshots/FlowCenterline-viewer.png")
   set(EXTENSION_DEPENDS "NA")
   find_package(MPI COMPONENTS C) # before Slicer finds Debian's VTK (VTK::mpi)
   find_package(Slicer REQUIRED)

@@ -28,6 +28,8 @@ vtkFlowLumenMesher::vtkFlowLumenMesher()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  // As `flowcenterline extract` meshes: for the centerline (fc::FlowCenterlinePipeline::Run).
+  this->Parameters.Purpose = fc::MeshParameters::SizeField::Centerline;
 }
 
 vtkFlowLumenMesher::~vtkFlowLumenMesher() = default;
@@ -43,7 +45,11 @@ void vtkFlowLumenMesher::SetEndpoints(vtkPoints* endpoints)
 
 void vtkFlowLumenMesher::SetParameters(const fc::MeshParameters& parameters)
 {
+  // The purpose stays the filter's (SetMeshForCenterline): a whole struct
+  // taken from fc::PipelineParameters would otherwise turn it to flow's mesh.
+  const fc::MeshParameters::SizeField purpose = this->Parameters.Purpose;
   this->Parameters = parameters;
+  this->Parameters.Purpose = purpose;
   this->Modified();
 }
 

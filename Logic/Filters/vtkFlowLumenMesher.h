@@ -80,6 +80,16 @@ public:
   void SetAbortExecute(vtkTypeBool abort) override;
   vtkMTimeType GetMTime() override;
 
+  /// What the mesh serves: on (default) the centerline, as `flowcenterline
+  /// extract` meshes (fine only where the cross-section changes); off the
+  /// pressure drop, as `flowcenterline flow` meshes (CellsAcrossDiameter everywhere).
+  void SetMeshForCenterline(bool on)
+  {
+    this->AssignParameter(this->Parameters.Purpose,
+      on ? fc::MeshParameters::SizeField::Centerline : fc::MeshParameters::SizeField::Pressure);
+  }
+  bool GetMeshForCenterline() const { return this->Parameters.Purpose == fc::MeshParameters::SizeField::Centerline; }
+
 #ifndef __VTK_WRAP__
   const fc::MeshParameters& GetParameters() const { return this->Parameters; }
   void SetParameters(const fc::MeshParameters& parameters);

@@ -22,12 +22,19 @@ struct MeshParameters {
   // length over its radius (ComputeWallSizes, SizeField.h).
   enum class SizeField { Pressure, Centerline };
   SizeField Purpose = SizeField::Pressure;
-  double StraightCellsAcrossDiameter = 4;
+  double StraightCellsAcrossDiameter = 8;
   // Centerline only: WallRefinement where the cross-section does not change.
-  // On VMTK's aorta 4 cells across and 3 here: 36k tetrahedra instead of 97k
-  // (8 and 1.25 everywhere), 4.7 instead of 4.3 % of R from VMTK's
-  // centerline (measured, issue 14).
-  double StraightWallRefinement = 3;
+  // 8 and 1.25 by default, the same mesh as `flow`'s, until a coarser
+  // setting is shown to keep the accuracy everywhere: measured on this
+  // machine, the centerline's distance from the truth jumps about with the
+  // straight-part mesh instead of growing smoothly. 4 and 3 (36k instead of
+  // 97k tetrahedra on VMTK's aorta): 5.0-5.2 % of R from VMTK's centerline on
+  // the open-ended aorta (bound 5 %); 6 and 1.5: 4.4-4.5 % there but 1.8 % of R
+  // (bound 1 %) on a straight tube with trimmed warped rims; 8 and 1.5: 4.96 %
+  // on the closed aorta; 8 and 1.25: 3.8 %, 4.6 %, under 0.4 %
+  // (AortaOpenEndsAccuracyTest, PipelineAortaTest, PipelineOpenRimsTest).
+  // --straight-cells-across / --straight-wall-refinement trade it for speed.
+  double StraightWallRefinement = 1.25;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise TetGen refines it to the CellsAcrossDiameter size.

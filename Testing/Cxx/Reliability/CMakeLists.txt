@@ -123,7 +123,7 @@ endif()
 # The memory guard through the tool, when --max-memory is wired.
 if(commandLineSource MATCHES "max-memory")
   fc_bad_input_case(MemoryLimit INPUT tube.stl NAMES "--max-memory" EXPECT "--cells-across"
-    ARGS ${tubeEndpoints} --max-memory 80M)
+    ARGS ${tubeEndpoints} --cells-across 16 --straight-cells-across 16 --max-memory 80M)
 endif()
 
 # Whole-tool runs: determinism, no lost results, batch.

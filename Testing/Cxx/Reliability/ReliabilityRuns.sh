@@ -66,7 +66,7 @@ interrupt)
   "$tool" extract "$tube" "${tubeEnds[@]}" -o "$work/out" --quiet || fail "first run failed"
   snapshot "$work/out" > "$work/before.sha256"
   # A finer run (a few seconds), interrupted once it is solving the flow.
-  "$tool" extract "$tube" "${tubeEnds[@]}" --cells-across 12 -o "$work/out" 2> "$work/err.txt" &
+  "$tool" extract "$tube" "${tubeEnds[@]}" --cells-across 16 --straight-cells-across 16 -o "$work/out" 2> "$work/err.txt" &
   pid=$!
   for _ in $(seq 1 1200); do
     grep -q "Solving flow" "$work/err.txt" 2>/dev/null && break
