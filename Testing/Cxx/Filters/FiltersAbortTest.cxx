@@ -79,6 +79,7 @@ int Run()
   filter->SetInputData(tube.ClosedSurface);
   filter->SetEndpoints(fctest::EndpointPoints(tube.Endpoints));
   filter->GetLumenMesher()->SetParameters(mesh);
+  filter->GetLumenMesher()->SetMeshForCenterline(false); // flow's mesh: a solve long enough to report progress
   vtkNew<AbortAt> abortComposite;
   abortComposite->Threshold = 0.4;
   filter->AddObserver(vtkCommand::ProgressEvent, abortComposite);
