@@ -73,20 +73,19 @@ int Run()
   FC_CHECK(solver->GetOutput()->GetPointData()->GetArray("pressure") != nullptr);
   FC_CHECK(solver->GetInflow() > 0);
 
-  // The composite, aborted during its flow stage (progress 0.35 .. 0.85; a
-  // small mesh may report the stage's last progress, 0.85, first).
+  // The composite, aborted during its flow stage (progress 0.35 .. 0.85).
   vtkNew<vtkFlowCenterlineFilter> filter;
   filter->SetInputData(tube.ClosedSurface);
   filter->SetEndpoints(fctest::EndpointPoints(tube.Endpoints));
   filter->GetLumenMesher()->SetParameters(mesh);
   filter->GetLumenMesher()->SetMeshForCenterline(false); // flow's mesh: a solve long enough to report progress
   vtkNew<AbortAt> abortComposite;
-  abortComposite->Threshold = 0.4;
+  abortComposite->Threshold = 0.355; // just inside the flow stage: the solver's first report
   filter->AddObserver(vtkCommand::ProgressEvent, abortComposite);
   filter->AddObserver(vtkCommand::ErrorEvent, errors);
   filter->Update();
   std::printf("composite aborted at progress %.3f\n", abortComposite->AbortedAt);
-  FC_CHECK(abortComposite->AbortedAt > 0.4 && abortComposite->AbortedAt <= 0.85);
+  FC_CHECK(abortComposite->AbortedAt > 0.35 && abortComposite->AbortedAt < 0.85);
   FC_CHECK(filter->GetCancelled());
   FC_CHECK(filter->GetFlowSolver()->GetCancelled());
   FC_CHECK(filter->GetCenterlineFilter()->GetNumberOfExecutions() == 0);
