@@ -140,11 +140,11 @@ bool TestWidgetAndNodeAgree(Fixture& f)
   FC_WIDGET_CHECK(!node->GetCreateFlowModel());
   f.Child<QCheckBox>("FlowModelCheckBox")->setChecked(true);
   fc::PipelineParameters parameters = f.Widget->panel()->parametersWidget()->parameters();
-  parameters.Centerline.LinkRadiusFactor = 1.7;
+  parameters.Centerline.Tree.LinkRadiusFactor = 1.7;
   f.Widget->panel()->parametersWidget()->setParameters(parameters);
   f.Widget->panel()->parametersWidget()->parametersChanged();
   FC_WIDGET_CHECK(node->GetLinkRadiusFactor() == 1.7);
-  node->SetLinkRadiusFactor(fc::PipelineParameters().Centerline.LinkRadiusFactor);
+  node->SetLinkRadiusFactor(fc::PipelineParameters().Centerline.Tree.LinkRadiusFactor);
   return true;
 }
 
