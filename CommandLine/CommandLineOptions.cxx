@@ -136,7 +136,8 @@ Centerline:
   --levels N               isobaric levels (default: about one per half radius of length, see below)
   --level-placement P      arclength (default: a center every quarter of the local radius along each branch) or
                            uniform (the paper's eq. 7, evenly spaced in pressure)
-  --center C               area (default: area-weighted centroid) or mean (paper eq. 8, mean of triangle centers)
+  --center C               projected (default: centroid of the isobar projected across its normal), area
+                           (area-weighted centroid) or mean (paper eq. 8, mean of triangle centers)
   --retetrahedralize       march on a Delaunay tetrahedralization of the pressure samples (the paper's variant)
   --min-quality Q          with --retetrahedralize: drop tetrahedra with q = 12/sqrt(2) V / l_rms^3 <= Q (default 0.1)
   --link-factor F          R' = F x local radius: largest step between linked isobar centers (default 2.5)
@@ -254,7 +255,8 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
         { { "arclength", LevelPlacement::ArcLength }, { "uniform", LevelPlacement::Uniform } });
     else if (key == "center")
       p.Centerline.Tree.Center = ParseChoice<IsobarCenter>(key, value(),
-        { { "area", IsobarCenter::AreaCentroid }, { "mean", IsobarCenter::MeanTriangleCenter } });
+        { { "projected", IsobarCenter::ProjectedCentroid }, { "area", IsobarCenter::AreaCentroid },
+          { "mean", IsobarCenter::MeanTriangleCenter } });
     else if (key == "retetrahedralize") p.Centerline.RetetrahedralizeSamples = true;
     else if (key == "min-quality") p.Centerline.MinimumTetrahedronQuality = ParseNumber(key, value());
     else if (key == "link-factor") p.Centerline.Tree.LinkRadiusFactor = ParseNumber(key, value());

@@ -14,7 +14,13 @@ namespace fc {
 struct IsobarPiece {
   int Level = 0;                       // index into IsobarSet::Levels
   double Pressure = 0;                 // the level's pressure
-  Eigen::Vector3d AreaCentroid = Eigen::Vector3d::Zero();       // area-weighted centroid (default center)
+  Eigen::Vector3d AreaCentroid = Eigen::Vector3d::Zero();       // area-weighted centroid
+  // Centroid of the piece projected on the plane across Normal (triangles
+  // weighted by their signed area along Normal; the default center). Next to
+  // a rough wall the isobars fold axially over each bump (paper-like flows
+  // give flatness 0.7 at 5 % R wall noise): folds add area, and so pull the
+  // area centroid, but cancel in projection, which depends only on the rim.
+  Eigen::Vector3d ProjectedCentroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d MeanTriangleCenter = Eigen::Vector3d::Zero(); // paper eq. 8: plain mean of triangle centers
   double Area = 0;
   double EquivalentRadius = 0;         // sqrt(Area / pi)
@@ -34,7 +40,7 @@ struct IsobarPiece {
 };
 
 // Which point of a piece stands for it in the tree.
-enum class IsobarCenter { AreaCentroid, MeanTriangleCenter };
+enum class IsobarCenter { ProjectedCentroid, AreaCentroid, MeanTriangleCenter };
 
 struct IsobarSet {
   std::vector<double> Levels;                 // ascending pressures
@@ -49,8 +55,12 @@ struct IsobarSet {
 
   const Eigen::Vector3d& Center(int piece, IsobarCenter center) const
   {
-    return center == IsobarCenter::AreaCentroid ? this->Pieces[piece].AreaCentroid
-                                                : this->Pieces[piece].MeanTriangleCenter;
+    switch (center)
+    {
+      case IsobarCenter::AreaCentroid: return this->Pieces[piece].AreaCentroid;
+      case IsobarCenter::MeanTriangleCenter: return this->Pieces[piece].MeanTriangleCenter;
+      default: return this->Pieces[piece].ProjectedCentroid;
+    }
   }
 };
 

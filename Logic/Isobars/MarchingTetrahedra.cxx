@@ -284,6 +284,21 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     const double normalLength = normal.norm();
     piece.Normal = normalLength > 0 ? Eigen::Vector3d(normal / normalLength) : Eigen::Vector3d::Zero();
     piece.Flatness = area > 0 ? normalLength / area : 1;
+    // sum(areaVector) . Normal = |sum(areaVector)| > 0 whenever Normal is set.
+    piece.ProjectedCentroid = piece.AreaCentroid;
+    if (normalLength > 0)
+    {
+      Eigen::Vector3d projected = Eigen::Vector3d::Zero();
+      for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
+      {
+        const auto& triangle = result.Triangles[i];
+        const Eigen::Vector3d& a = result.Points[triangle[0]];
+        const Eigen::Vector3d& b = result.Points[triangle[1]];
+        const Eigen::Vector3d& c = result.Points[triangle[2]];
+        projected += 0.5 * (b - a).cross(c - a).dot(piece.Normal) * (a + b + c) / 3.0;
+      }
+      piece.ProjectedCentroid = projected / normalLength;
+    }
   }
   progress.Check();
   MarkCrossSections(result, mesh, pressure);

@@ -12,7 +12,7 @@ enum class TreeLinkRule {
 };
 
 struct TreeParameters {
-  IsobarCenter Center = IsobarCenter::AreaCentroid;
+  IsobarCenter Center = IsobarCenter::ProjectedCentroid;
   TreeLinkRule Link = TreeLinkRule::Distance;
   // R' = LinkRadiusFactor x max(equivalent radius of child, of parent).
   double LinkRadiusFactor = 2.5;

@@ -109,6 +109,36 @@ int TestMarchingTetrahedra(int, char*[])
   }
   FC_CHECK(polygonArea < M_PI * radius * radius && polygonArea > 0.95 * M_PI * radius * radius);
 
+  // Next to a rough wall the isobars fold axially over each bump. Folds on
+  // one side only (x > 0, as a wall bump gives them) add area there and pull
+  // the area centroid toward it; projected across the piece's normal they
+  // cancel, and the projected centroid stays on the axis.
+  {
+    fctest::SyntheticVessel rough = fctest::StraightTube(radius, length, 16, 40);
+    for (int i = 0; i < rough.Mesh.NumberOfPoints(); ++i)
+    {
+      const Eigen::Vector3d& q = rough.Mesh.Points[i];
+      const double r = q.head<2>().norm(), theta = std::atan2(q.y(), q.x());
+      const double nearWall = std::max(0.0, (r - 0.5 * radius) / (0.5 * radius));
+      const double fold = q.x() > 0 ? 1.0 * nearWall * nearWall * std::cos(6 * theta) : 0.0;
+      rough.Pressure[i] = -(q.z() - fold);
+    }
+    const fc::IsobarSet folded = fc::ExtractIsobars(rough.Mesh, rough.Pressure, { -12.5, -10.25, -8.0 });
+    FC_CHECK(folded.Pieces.size() == 3);
+    for (const fc::IsobarPiece& piece : folded.Pieces)
+    {
+      const double projectedOff = piece.ProjectedCentroid.head<2>().norm() / radius;
+      const double areaOff = piece.AreaCentroid.head<2>().norm() / radius;
+      std::printf("folded isobar at %.2f: flatness %.3f, off the axis: projected centroid %.4f R, area centroid %.4f R\n",
+        piece.Pressure, piece.Flatness, projectedOff, areaOff);
+      FC_CHECK(piece.Flatness < 0.95);
+      FC_CHECK(projectedOff < 0.01);
+      FC_CHECK(areaOff > 0.03);
+      FC_CHECK(&folded.Center(static_cast<int>(&piece - folded.Pieces.data()), fc::IsobarCenter::ProjectedCentroid) ==
+        &piece.ProjectedCentroid);
+    }
+  }
+
   // Levels exactly on the slice pressures (every point of a slice on the level).
   std::vector<double> onSlices;
   for (int k = 1; k < 40; k += 3) onSlices.push_back(-length * (40 - k) / 40.0);

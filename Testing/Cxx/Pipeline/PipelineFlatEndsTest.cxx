@@ -8,7 +8,7 @@
 // issue's acceptance: one path per outlet, every point inside the lumen, each
 // path end within 0.25 R of its end's plane (nothing cut away) and within R
 // of the end's centre, mean distance to the true axis <= 1 % of R (3 % with
-// noise; 6 % here, see below) away from the ends and junctions.
+// noise) away from the ends and junctions.
 // Arguments: SHAPE (straight | torus | y | trifurcation | stenosis)
 // SPACING/R ANGLE(degrees) NOISE/R ENDPOINTS (given | auto).
 #include "BranchingPhantoms.h"
@@ -93,9 +93,9 @@ int main(int argc, char* argv[])
     FC_CHECK(fctest::CountPaths(result) == outlets);
     FC_CHECK(outside == 0);
     FC_CHECK(e.Points > 0);
-    // The rough wall (bumps 0.35-0.6 R wide) moves the lumen's own centre off the
-    // analytic axis by a few per cent of R: 6 % with noise, not the 3 %.
-    FC_CHECK(e.Mean <= (noise > 0 ? 0.06 : 0.01) * R);
+    // The rough wall (bumps 0.35-0.6 R wide) moves the lumen's own centre
+    // (the centroid of its cross-sections) about 1 % of R off the analytic axis.
+    FC_CHECK(e.Mean <= (noise > 0 ? 0.03 : 0.01) * R);
 
     // Every path end lies on a flat end: within 0.25 R of its plane and
     // within R of where the axis meets it; together they reach every end.

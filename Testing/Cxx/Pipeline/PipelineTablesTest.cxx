@@ -63,7 +63,7 @@ bool Table(const char* name, const fc::Phantom& phantom, const std::vector<int>&
     std::printf("\n");
   }
   const fctest::PhantomError e = Measure(flow, phantom, fc::CenterlineParameters());
-  std::printf("defaults (automatic levels, arc-length, area centroid, centripetal, 10 points a segment): "
+  std::printf("defaults (automatic levels, arc-length, projected centroid, centripetal, 10 points a segment): "
               "mean %.3f %% R, max %.3f %% R over %d points\n", 100 * e.Mean / r, 100 * e.Max / r, e.Points);
   return e.Points > 0 && e.Mean <= 0.005 * r && e.Max <= 0.02 * r;
 }

@@ -49,7 +49,7 @@ bool Table(const char* name, const fctest::SyntheticVessel& vessel, const std::v
     { "uniform, area centroid", fc::CatmullRomVariant::Uniform, fc::IsobarCenter::AreaCentroid, uniform },
     { "centripetal, mean of triangles", fc::CatmullRomVariant::Centripetal, fc::IsobarCenter::MeanTriangleCenter, uniform },
     { "uniform, mean of triangles (paper)", fc::CatmullRomVariant::Uniform, fc::IsobarCenter::MeanTriangleCenter, uniform },
-    { "defaults (arc-length levels)", fc::CatmullRomVariant::Centripetal, fc::IsobarCenter::AreaCentroid, fc::LevelPlacement::ArcLength },
+    { "defaults (projected, arc-length)", fc::CatmullRomVariant::Centripetal, fc::IsobarCenter::ProjectedCentroid, fc::LevelPlacement::ArcLength },
   };
   for (const auto& row : rows)
   {
