@@ -83,6 +83,29 @@ std::vector<double> LocalVesselRadius(const TetMesh& mesh, const Eigen::SparseMa
     }
     radius[i] = uphill < 0 ? distance[i] : radius[uphill];
   }
+  // A wall point whose neighbours are all on the wall (the tip of a bump, a
+  // pocket between bumps) has nothing uphill: it takes the radius of the
+  // nearest point that has one, through the mesh. Left at 0, a cluster of
+  // them has no conductivity, and the preconditioner cannot be factored.
+  std::queue<int> front;
+  for (int i = 0; i < n; ++i)
+  {
+    if (radius[i] > 0) front.push(i);
+  }
+  while (!front.empty())
+  {
+    const int i = front.front();
+    front.pop();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(adjacency, i); it; ++it)
+    {
+      const int j = static_cast<int>(it.row());
+      if (radius[j] == 0)
+      {
+        radius[j] = radius[i];
+        front.push(j);
+      }
+    }
+  }
   return radius;
 }
 

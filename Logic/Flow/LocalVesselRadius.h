@@ -16,7 +16,8 @@ std::vector<double> WallDistance(const TetMesh& mesh, const Eigen::SparseMatrix<
 
 // The wall distance at the ridge (the vessel axis) that steepest ascent of
 // the wall distance reaches from each point: R on the whole cross-section of
-// a pipe of radius R.
+// a pipe of radius R. A point with nothing uphill (a wall point among wall
+// points) takes the radius of the nearest point that has one.
 std::vector<double> LocalVesselRadius(const TetMesh& mesh, const Eigen::SparseMatrix<double>& adjacency);
 
 } // namespace fc

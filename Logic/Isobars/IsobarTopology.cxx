@@ -2,6 +2,7 @@
 #include "DisjointSets.h"
 
 #include "Boundary.h"
+#include "FaceKey.h"
 #include "TetFaces.h"
 
 #include <algorithm>
@@ -13,23 +14,6 @@ namespace fc {
 
 namespace {
 
-struct FaceKey {
-  int A, B, C;
-  bool operator==(const FaceKey& o) const { return this->A == o.A && this->B == o.B && this->C == o.C; }
-};
-struct FaceKeyHash {
-  size_t operator()(const FaceKey& k) const
-  {
-    return (static_cast<size_t>(k.A) * 73856093u) ^ (static_cast<size_t>(k.B) * 19349663u) ^
-      (static_cast<size_t>(k.C) * 83492791u);
-  }
-};
-FaceKey SortedKey(int a, int b, int c)
-{
-  int v[3] = { a, b, c };
-  std::sort(v, v + 3);
-  return { v[0], v[1], v[2] };
-}
 
 // Union-find whose sets carry a flag (the set touches the wanted caps).
 struct FlaggedSets {
@@ -125,7 +109,7 @@ void MarkCrossSections(IsobarSet& isobars, const TetMesh& mesh, const std::vecto
   for (size_t f = 0; f < mesh.Faces.size() && f < mesh.FaceBoundaryIds.size(); ++f)
   {
     if (mesh.FaceBoundaryIds[f] == WallId) continue;
-    capFaces.emplace(SortedKey(mesh.Faces[f][0], mesh.Faces[f][1], mesh.Faces[f][2]), mesh.FaceBoundaryIds[f]);
+    capFaces.emplace(SortedFaceKey(mesh.Faces[f][0], mesh.Faces[f][1], mesh.Faces[f][2]), mesh.FaceBoundaryIds[f]);
   }
   std::vector<double> tetLow(n), tetHigh(n);
   std::vector<char> inletTets(n, 0), outletTets(n, 0);

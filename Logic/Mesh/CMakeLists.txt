@@ -2,6 +2,7 @@
 add_library(FlowCenterlineMesh STATIC
   LocalRadius.cxx
   LumenMesher.cxx
+  MeshPieces.cxx
   SelfIntersections.cxx
   SizeField.cxx
   SurfaceCoarsening.cxx

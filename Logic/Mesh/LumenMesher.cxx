@@ -1,6 +1,8 @@
 #include "LumenMesher.h"
 
 #include "Errors.h"
+#include "FaceKey.h"
+#include "MeshPieces.h"
 #include "SelfIntersections.h"
 #include "SizeField.h"
 #include "TetGenRunner.h"
@@ -41,23 +43,6 @@ TetGenProcess HelperProcess(const MeshParameters& parameters)
   return process;
 }
 
-struct FaceKey {
-  int A, B, C;
-  bool operator==(const FaceKey& o) const { return A == o.A && B == o.B && C == o.C; }
-};
-struct FaceKeyHash {
-  size_t operator()(const FaceKey& k) const
-  {
-    return (static_cast<size_t>(k.A) * 73856093u) ^ (static_cast<size_t>(k.B) * 19349663u) ^
-      (static_cast<size_t>(k.C) * 83492791u);
-  }
-};
-FaceKey SortedKey(int a, int b, int c)
-{
-  int v[3] = {a, b, c};
-  std::sort(v, v + 3);
-  return {v[0], v[1], v[2]};
-}
 
 // Copies points and tetrahedra, swapping two corners of negative tetrahedra.
 void CopyTetrahedra(const tetgenio& out, TetMesh& mesh)
@@ -91,7 +76,7 @@ int OrientFacesOutward(TetMesh& mesh)
   for (size_t f = 0; f < mesh.Faces.size(); ++f)
   {
     const auto& face = mesh.Faces[f];
-    faceIndex[SortedKey(face[0], face[1], face[2])] = static_cast<int>(f);
+    faceIndex[SortedFaceKey(face[0], face[1], face[2])] = static_cast<int>(f);
   }
   std::vector<char> found(mesh.Faces.size(), 0);
   static const int faceCorners[4][4] = {{1, 2, 3, 0}, {0, 2, 3, 1}, {0, 1, 3, 2}, {0, 1, 2, 3}};
@@ -99,7 +84,7 @@ int OrientFacesOutward(TetMesh& mesh)
   {
     for (const auto& fc : faceCorners)
     {
-      auto it = faceIndex.find(SortedKey(tet[fc[0]], tet[fc[1]], tet[fc[2]]));
+      auto it = faceIndex.find(SortedFaceKey(tet[fc[0]], tet[fc[1]], tet[fc[2]]));
       if (it == faceIndex.end())
       {
         continue;
@@ -307,7 +292,9 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     throw ComputeError("Tetrahedral meshing returned boundary faces that bound no tetrahedron");
   }
   mesh.Boundaries = capped.Boundaries;
-  progress.Report("Meshing lumen", 1.0, std::to_string(mesh.NumberOfTetrahedra()) + " tetrahedra");
+  const DroppedMeshPieces dropped = KeepInletPiece(mesh);
+  progress.Report("Meshing lumen", 1.0,
+    std::to_string(mesh.NumberOfTetrahedra()) + " tetrahedra" + (dropped.Pieces ? "; " + dropped.Describe() : ""));
   return mesh;
 }
 
@@ -343,7 +330,7 @@ TetMesh DelaunayTetrahedralize(const std::vector<Eigen::Vector3d>& points)
   {
     for (const auto& fc : faceCorners)
     {
-      auto& use = faceUse[SortedKey(tet[fc[0]], tet[fc[1]], tet[fc[2]])];
+      auto& use = faceUse[SortedFaceKey(tet[fc[0]], tet[fc[1]], tet[fc[2]])];
       if (use[3] == 0)
       {
         use = {tet[fc[0]], tet[fc[1]], tet[fc[2]], 1};

@@ -9,7 +9,10 @@
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 namespace {
@@ -51,6 +54,32 @@ int main()
     axis.Low, axis.High, axis.Count, all.Low, all.High, all.Count);
   FC_CHECK(axis.Count > 0 && axis.Low > 0.9 && axis.High < 1.1);
   FC_CHECK(all.Count > 100 && all.Low > 0.85 && all.High < 1.1);
+
+  // A wall point whose neighbours are all on the wall (a bump's tip: a
+  // tetrahedron standing on a wall face) has nothing uphill; it takes the
+  // radius around it instead of 0, which would leave it no conductivity.
+  {
+    fc::TetMesh bumped = pipe;
+    int f = 0;
+    while (bumped.FaceBoundaryIds[f] != fc::WallId || bumped.Points[bumped.Faces[f][0]].z() < 3) ++f;
+    const std::array<int, 3> face = bumped.Faces[f];
+    const Eigen::Vector3d& a = bumped.Points[face[0]];
+    const Eigen::Vector3d normal = (bumped.Points[face[1]] - a).cross(bumped.Points[face[2]] - a).normalized();
+    const Eigen::Vector3d center = (a + bumped.Points[face[1]] + bumped.Points[face[2]]) / 3;
+    const int tip = bumped.NumberOfPoints();
+    bumped.Points.push_back(center + 0.05 * normal); // faces point out of the lumen
+    bumped.Tetrahedra.push_back({ face[0], face[1], face[2], tip });
+    bumped.Faces[f] = { face[0], face[1], tip };
+    bumped.Faces.push_back({ face[1], face[2], tip });
+    bumped.Faces.push_back({ face[2], face[0], tip });
+    bumped.FaceBoundaryIds.push_back(fc::WallId);
+    bumped.FaceBoundaryIds.push_back(fc::WallId);
+    FC_CHECK(bumped.TetrahedronVolume(bumped.NumberOfTetrahedra() - 1) > 0);
+    const fc::DualMeshOperators bumpedOps(bumped);
+    const std::vector<double> bumpedRadius = fc::LocalVesselRadius(bumped, bumpedOps.Laplacian());
+    std::printf("bump tip on the pipe wall: local radius %.3f\n", bumpedRadius[tip]);
+    FC_CHECK(bumpedRadius[tip] > 0.85 && bumpedRadius[tip] < 1.1);
+  }
 
   // Daughters at +-30 degrees from the junction (0, 0, 6), 6 long.
   const fc::TetMesh y = fc::MeshLumen(fc::MakeYBifurcation(1.0, 0.5, M_PI / 3, 6.0, 6.0).Capped);

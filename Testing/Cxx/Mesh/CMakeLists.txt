@@ -19,3 +19,6 @@ flowcenterline_add_test(TestTetGenHelper SOURCES TestTetGenHelper.cxx
   LIBRARIES FlowCenterlineMesh FlowCenterlinePhantoms VTK::vtksys TetGen::TetGen
   ARGS $<TARGET_FILE:flowcenterline-tetgen>)
 add_dependencies(TestTetGenHelper flowcenterline-tetgen)
+flowcenterline_add_test(TestMeshPieces SOURCES TestMeshPieces.cxx
+  LIBRARIES FlowCenterlineMesh FlowCenterlinePhantoms)
+target_include_directories(TestMeshPieces PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Phantoms)

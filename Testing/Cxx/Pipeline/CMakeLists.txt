@@ -48,7 +48,11 @@ set(flatEndCases
   "y 0.125 45 0 auto"
   "trifurcation 0.1 20 0 given"
   "stenosis 0.05 0 0 given"
-  "stenosis 0.05 45 0.05 auto")
+  "stenosis 0.05 45 0.05 auto"
+  "straight 0.125 20 0.07 auto"
+  "torus 0.125 20 0.07 given"
+  "y 0.125 20 0.07 given"
+  "y 0.125 45 0.06 auto")
 flowcenterline_add_test(PipelineFlatEndsTest SOURCES PipelineFlatEndsTest.cxx LIBRARIES FlowCenterlinePipeline
   ARGS straight 0.125 0 0 given)
 foreach(case IN LISTS flatEndCases)

@@ -8,7 +8,7 @@
 // issue's acceptance: one path per outlet, every point inside the lumen, each
 // path end within 0.25 R of its end's plane (nothing cut away) and within R
 // of the end's centre, mean distance to the true axis <= 1 % of R (3 % with
-// noise) away from the ends and junctions.
+// noise of 5-7 % of R) away from the ends and junctions.
 // Arguments: SHAPE (straight | torus | y | trifurcation | stenosis)
 // SPACING/R ANGLE(degrees) NOISE/R ENDPOINTS (given | auto).
 #include "BranchingPhantoms.h"
@@ -18,6 +18,7 @@
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 #include "VesselEnds.h"
+#include "VesselInput.h"
 
 #include <cstdlib>
 #include <string>
@@ -61,19 +62,23 @@ int main(int argc, char* argv[])
     const fc::Phantom& vessel = mc.Vessel;
     for (Eigen::Vector3d& j : junctions) j = options.Rotation * j;
 
+    // As extract and the Slicer module take it: ResolveEndpoints finds the
+    // ends (or takes the given points) and drops the specks that a rough
+    // wall leaves loose on the grid.
+    fc::VesselInputOptions inputOptions;
+    inputOptions.AutoEndpoints = autoEndpoints;
+    if (!autoEndpoints)
+    {
+      inputOptions.Inlet = vessel.Endpoints.front();
+      inputOptions.Outlets.assign(vessel.Endpoints.begin() + 1, vessel.Endpoints.end());
+    }
+    const fc::VesselInput input = fc::ResolveEndpoints(vessel.ClosedSurface, inputOptions, "marching-cubes phantom");
+    for (const std::string& note : input.Notes) std::printf("  note: %s\n", note.c_str());
+    FC_CHECK(input.Endpoints.size() == vessel.Endpoints.size());
     fc::PipelineParameters parameters;
-    if (autoEndpoints)
-    {
-      const std::vector<fc::VesselEnd> ends = fc::FindClosedSurfaceEnds(vessel.ClosedSurface);
-      FC_CHECK(ends.size() == vessel.Endpoints.size());
-      parameters.Endpoints = fc::EndpointsFromEnds(ends);
-    }
-    else
-    {
-      parameters.Endpoints = vessel.Endpoints;
-    }
+    parameters.Endpoints = input.Endpoints;
     fc::FlowCenterlinePipeline pipeline;
-    const fc::PipelineResult run = pipeline.Run(vessel.ClosedSurface, parameters);
+    const fc::PipelineResult run = pipeline.Run(input.Surface, parameters);
     const fc::CenterlineResult& result = run.Centerline;
 
     const int outlets = static_cast<int>(vessel.Endpoints.size()) - 1;
