@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 namespace fc {
 
@@ -32,18 +33,41 @@ int RunExtractCommand(int argc, char** argv)
                 "  surface.vtp               the capped surface (BoundaryId: 0 wall, 1 inlet, 2.. outlets)\n"
                 "  isobars.vtp               isobaric surfaces (Level, Piece, Pressure)\n"
                 "A failed run writes nothing and leaves earlier results in OUTDIR as they were.\n"
-                "SURFACE: STL, VTP, OBJ or PLY.\n\n%s",
+                "SURFACE: STL, VTP, OBJ or PLY.\n\n"
+                "--estimate-memory: only cut the ends and print, as one JSON line on standard output, the\n"
+                "lumen volume (mm^3), the expected tetrahedra and peak memory (bytes) of this run and the\n"
+                "--max-memory limit it is checked against; writes nothing, -o is not needed. For schedulers\n"
+                "(Workflow/ asks a cluster for memory and time from it).\n\n%s",
       SharedOptionsHelp());
     return 0;
   }
-  CommandLineOptions options = ParseCommandLine(argc, argv, 2);
-  if (options.Output.empty())
+  // --estimate-memory is extract's own flag; the rest are the shared options.
+  std::vector<char*> arguments;
+  bool estimateOnly = false;
+  for (int i = 0; i < argc; ++i)
+  {
+    if (i >= 2 && !std::strcmp(argv[i], "--estimate-memory"))
+    {
+      estimateOnly = true;
+      continue;
+    }
+    arguments.push_back(argv[i]);
+  }
+  CommandLineOptions options = ParseCommandLine(static_cast<int>(arguments.size()), arguments.data(), 2);
+  if (options.Output.empty() && !estimateOnly)
   {
     throw InputError("give the output folder with -o OUTDIR");
   }
   const vtkSmartPointer<vtkPolyData> surface = ReadInputSurface(options);
   FlowCenterlinePipeline pipeline;
   ConnectPipeline(pipeline, options);
+  if (estimateOnly)
+  {
+    const MemoryEstimate estimate = pipeline.EstimateRun(surface, options.Pipeline);
+    std::printf("{\"lumen_volume_mm3\": %.6g, \"tetrahedra\": %.0f, \"memory_bytes\": %.0f, \"limit_bytes\": %.0f}\n",
+      estimate.LumenVolume, estimate.Tetrahedra, estimate.Bytes, MemoryGuard::LimitBytes());
+    return 0;
+  }
   PipelineResult result = pipeline.Run(surface, options.Pipeline);
 
   // Everything is computed before the first file is written. A new folder is

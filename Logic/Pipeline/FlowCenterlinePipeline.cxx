@@ -42,7 +42,7 @@ void FlowCenterlinePipeline::TimeStage(PipelineResult& result, const std::string
   result.StageSeconds.emplace_back(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
-void FlowCenterlinePipeline::RunFlowStages(
+void FlowCenterlinePipeline::CutBoundaries(
   vtkPolyData* surface, const PipelineParameters& parameters, PipelineResult& result, double share)
 {
   if (!surface || surface->GetNumberOfPolys() == 0)
@@ -68,6 +68,12 @@ void FlowCenterlinePipeline::RunFlowStages(
       }
     }
   });
+}
+
+void FlowCenterlinePipeline::RunFlowStages(
+  vtkPolyData* surface, const PipelineParameters& parameters, PipelineResult& result, double share)
+{
+  this->CutBoundaries(surface, parameters, result, share);
   TimeStage(result, "mesh", [&] {
     // Refuse a mesh that would not fit in memory before TetGen allocates it.
     MemoryGuard::CheckOrThrow(result.Capped, parameters.Mesh, MemoryGuard::LimitBytes());
@@ -99,19 +105,35 @@ PipelineResult FlowCenterlinePipeline::RunFlow(vtkPolyData* surface, const Pipel
   return result;
 }
 
-PipelineResult FlowCenterlinePipeline::Run(vtkPolyData* surface, const PipelineParameters& parameters)
+PipelineParameters FlowCenterlinePipeline::ForCenterline(const PipelineParameters& parameters)
 {
-  this->CancelFlag = false;
-  ValidateCenterlineParameters(parameters.Centerline);
   // The mesh serves the centerline here, not the pressure drop: fine only
   // where the cross-section changes (MeshParameters::SizeField).
   PipelineParameters centerline = parameters;
   centerline.Mesh.Purpose = MeshParameters::SizeField::Centerline;
+  return centerline;
+}
+
+PipelineResult FlowCenterlinePipeline::Run(vtkPolyData* surface, const PipelineParameters& parameters)
+{
+  this->CancelFlag = false;
+  ValidateCenterlineParameters(parameters.Centerline);
+  const PipelineParameters centerline = ForCenterline(parameters);
   PipelineResult result;
   this->RunFlowStages(surface, centerline, result, 1.0);
   this->RunCenterlineStages(centerline, result);
   this->StageProgress(0, 1).Report("Done", 1.0);
   return result;
+}
+
+MemoryEstimate FlowCenterlinePipeline::EstimateRun(vtkPolyData* surface, const PipelineParameters& parameters)
+{
+  this->CancelFlag = false;
+  ValidateCenterlineParameters(parameters.Centerline);
+  const PipelineParameters centerline = ForCenterline(parameters);
+  PipelineResult result;
+  this->CutBoundaries(surface, centerline, result, 1.0);
+  return MemoryGuard::Estimate(result.Capped, centerline.Mesh);
 }
 
 } // namespace fc

@@ -14,6 +14,7 @@
 #include "CenterlineResult.h"
 #include "FlowField.h"
 #include "FlowParameters.h"
+#include "MemoryGuard.h"
 #include "MeshParameters.h"
 #include "Progress.h"
 #include "TetMesh.h"
@@ -64,8 +65,14 @@ public:
   PipelineResult RunFlow(vtkPolyData* surface, const PipelineParameters& parameters);
   // Everything (`flowcenterline extract`).
   PipelineResult Run(vtkPolyData* surface, const PipelineParameters& parameters);
+  // The memory and mesh size Run would meet, from the boundary stage alone
+  // (cut, cap, coarsen), before anything large is allocated: what a scheduler
+  // asks a cluster for (`flowcenterline extract --estimate-memory`).
+  MemoryEstimate EstimateRun(vtkPolyData* surface, const PipelineParameters& parameters);
 
 private:
+  static PipelineParameters ForCenterline(const PipelineParameters& parameters);
+  void CutBoundaries(vtkPolyData* surface, const PipelineParameters& parameters, PipelineResult& result, double share);
   void RunFlowStages(vtkPolyData* surface, const PipelineParameters& parameters, PipelineResult& result, double share);
   void RunCenterlineStages(const PipelineParameters& parameters, PipelineResult& result);
   Progress StageProgress(double begin, double end);
