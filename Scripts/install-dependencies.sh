@@ -11,6 +11,8 @@ packages=(
   libxml2-utils
   # libFuzzer targets (Scripts/run-fuzzers.sh)
   clang libclang-rt-14-dev
+  # the cohort workflow (Workflow/) and its single-node Slurm test
+  snakemake slurm-wlm munge
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -59,3 +59,26 @@ if(TARGET FlowCenterlineCLI AND Python3_Interpreter_FOUND)
       $<TARGET_FILE:flowcenterline> ${scratch}/slicer-cli "${FLOWCENTERLINE_SEM_XSD}")
   set_tests_properties(CommandLine.slicer-cli PROPERTIES TIMEOUT 300 LABELS "CommandLine")
 endif()
+
+# The cohort workflow (Workflow/, Snakemake) on generated cases: locally with
+# -j 2, killed and resumed; then the same case list through a single-node
+# Slurm started by the test (skipped when snakemake or Slurm is missing). It
+# is Python orchestration over the same binary, so the sanitizer build, which
+# runs the whole suite again, leaves it out.
+if(NOT FLOWCENTERLINE_ENABLE_SANITIZERS AND Python3_Interpreter_FOUND)
+  set(workflowRun ${CMAKE_CURRENT_SOURCE_DIR}/WorkflowRun.py)
+  set(workflowFlags "")
+  if(NOT TARGET FlowCenterlineReport)
+    set(workflowFlags --no-report)
+  endif()
+  add_test(NAME CommandLine.workflow
+    COMMAND ${Python3_EXECUTABLE} ${workflowRun} local $<TARGET_FILE:flowcenterline> ${PROJECT_SOURCE_DIR}/Workflow
+      ${scratch}/workflow ${workflowFlags})
+  set_tests_properties(CommandLine.workflow PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "CommandLine"
+    FIXTURES_SETUP WorkflowLocalRun)
+  add_test(NAME CommandLine.workflow-slurm
+    COMMAND ${Python3_EXECUTABLE} ${workflowRun} slurm $<TARGET_FILE:flowcenterline> ${PROJECT_SOURCE_DIR}/Workflow
+      ${scratch}/workflow-slurm ${scratch}/workflow ${workflowFlags})
+  set_tests_properties(CommandLine.workflow-slurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "CommandLine"
+    FIXTURES_REQUIRED WorkflowLocalRun)
+endif()
