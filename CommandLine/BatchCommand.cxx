@@ -486,7 +486,9 @@ void PrintHelp()
     "again skips completed cases and retries the others. DIR/summary.csv lists case, status (ok,\n"
     "done-earlier, failed, crashed, timeout, interrupted, not-run), exit_code, error and seconds;\n"
     "it is rewritten after every case.\n"
-    "Exit status: 0 every case done, 3 some case failed, 4 interrupted, 1/2 bad usage or list.\n");
+    "Exit status: 0 every case done, 3 some case failed, 4 interrupted, 1/2 bad usage or list.\n"
+    "This is the single-machine path. For a cohort table and plots, many cores or a Slurm cluster,\n"
+    "the Snakemake workflow in Workflow/ takes the same list (README.md, \"Cohorts\").\n");
 }
 
 } // namespace

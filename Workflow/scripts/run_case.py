@@ -127,7 +127,10 @@ def report(arguments, extract_arguments):
     else:
         # The report renders through X: without a display, under xvfb-run.
         xvfb = arguments.xvfb == "yes" or (arguments.xvfb == "auto" and not os.environ.get("DISPLAY"))
-        command = ([shutil.which("xvfb-run") or "xvfb-run", "-a"] if xvfb else []) + \
+        # xvfb-run -a alone races: two reports starting together pick the same
+        # free display. Each starts its search at a number of its own.
+        server = ["--server-num", str(100 + os.getpid() % 20000)]
+        command = ([shutil.which("xvfb-run") or "xvfb-run", "-a"] + server if xvfb else []) + \
             [arguments.tool, "report", folder, "-o", output, "--size", arguments.size]
         status, code, error, _ = run(command, arguments.log, 0.9 * 60 * arguments.runtime)
         document = {"stage": "report", "status": status, "exit_status": code, "error": error}
