@@ -12,7 +12,7 @@ tool: "flowcenterline"
 # options win), e.g. "--cells-across 6".
 extract_options: ""
 # Per-case report (pictures + HTML). It renders through X: "auto" runs it under
-# `xvfb-run -a` when there is no DISPLAY; "yes"/"no" force it.
+# an Xvfb of its own when there is no DISPLAY; "yes"/"no" force it.
 report: true
 xvfb: "auto"
 report_size: "640x480"

@@ -12,12 +12,14 @@ SIGTERM: the workflow itself was stopped) exits non-zero, so the scheduler
 treats the job as unfinished and the next run redoes it.
 """
 import argparse
+import fcntl
 import json
 import os
 import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 
 INTERRUPTED = 4  # flowcenterline's exit status when stopped by a signal
 
@@ -76,6 +78,43 @@ def run(command, log_path, timeout_seconds=None):
     return "failed", code, last_error(text) or f"exit status {code} (see the log)", output
 
 
+class VirtualDisplay:
+    """An Xvfb of this report's own, on a free display Xvfb picks itself (-displayfd).
+
+    -noreset: an X server resets when its last client leaves, and the report
+    opens a window per picture: one opened during the reset fails to connect
+    (it did, one report in a few, with `xvfb-run -a`). Servers start one at a
+    time on this machine (a lock file), so that no two pick the same display."""
+
+    def __init__(self, log_path):
+        self.log_path = log_path
+        self.process = None
+
+    def __enter__(self):
+        with open(os.path.join(tempfile.gettempdir(), ".flowcenterline-xvfb-start.lock"), "a") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            read_end, write_end = os.pipe()
+            with open(self.log_path, "ab") as log:
+                self.process = subprocess.Popen(
+                    ["Xvfb", "-displayfd", str(write_end), "-noreset", "-nolisten", "tcp", "-screen", "0", "1280x1024x24"],
+                    pass_fds=[write_end], stdin=subprocess.DEVNULL, stdout=log, stderr=log)
+            os.close(write_end)
+            with os.fdopen(read_end, "rb") as stream:
+                number = stream.readline().strip()  # written once the server listens; empty if it died
+        if not number:
+            self.process.wait()
+            raise OSError(f"Xvfb did not start (exit status {self.process.returncode})")
+        return ":" + number.decode()
+
+    def __exit__(self, *exception):
+        self.process.terminate()
+        try:
+            self.process.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+
+
 def write_json(document, path):
     temporary = path + ".partial"
     with open(temporary, "w") as stream:
@@ -125,14 +164,18 @@ def report(arguments, extract_arguments):
     elif extracted["status"] != "ok":
         document = {"stage": "report", "status": "skipped", "exit_status": 0, "error": "extract failed"}
     else:
-        # The report renders through X: without a display, under xvfb-run.
-        xvfb = arguments.xvfb == "yes" or (arguments.xvfb == "auto" and not os.environ.get("DISPLAY"))
-        # xvfb-run -a alone races: two reports starting together pick the same
-        # free display. Each starts its search at a number of its own.
-        server = ["--server-num", str(100 + os.getpid() % 20000)]
-        command = ([shutil.which("xvfb-run") or "xvfb-run", "-a"] + server if xvfb else []) + \
-            [arguments.tool, "report", folder, "-o", output, "--size", arguments.size]
-        status, code, error, _ = run(command, arguments.log, 0.9 * 60 * arguments.runtime)
+        command = [arguments.tool, "report", folder, "-o", output, "--size", arguments.size]
+        timeout = 0.9 * 60 * arguments.runtime
+        # The report renders through X: without a display, on an Xvfb of its own.
+        if arguments.xvfb == "yes" or (arguments.xvfb == "auto" and not os.environ.get("DISPLAY")):
+            try:
+                with VirtualDisplay(arguments.log) as display:
+                    os.environ["DISPLAY"] = display
+                    status, code, error, _ = run(command, arguments.log, timeout)
+            except OSError as problem:
+                status, code, error = "failed", 127, f"no virtual display for the report: {problem}"
+        else:
+            status, code, error, _ = run(command, arguments.log, timeout)
         document = {"stage": "report", "status": status, "exit_status": code, "error": error}
     os.makedirs(output, exist_ok=True)
     write_json(document, os.path.join(output, "status.json"))

@@ -4,10 +4,10 @@
     WorkflowRun.py slurm TOOL WORKFLOW WORK LOCALWORK [--no-report]
 
 --no-report: the tool was built without rendering (the reports are then off);
-they are off too where there is neither a display nor xvfb-run.
+they are off too where there is neither a display nor Xvfb.
 
 local: four phantoms and a broken input; snakemake -j 2 is killed (SIGKILL, its
-  whole process group) once the first case is finished, then resumed. Checks:
+  whole process group) once the first phantom is finished, then resumed. Checks:
   the cases finished before the kill are not redone, the run completes, the
   broken case is listed with exit status 2 and its error, the cohort table has
   every branch of every case, and a case redone gives the same bytes.
@@ -169,18 +169,23 @@ def run_local(tool, workflow, work):
     first = subprocess.Popen(command, cwd=work, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     names = PHANTOMS.split(",") + ["broken"]
     report = lambda name: os.path.join(out, "cases", name, "report", "status.json")
-    while first.poll() is None and not any(os.path.exists(report(name)) for name in names):
-        time.sleep(0.2)
+
+    def finished_cases():
+        # Done by snakemake's own account: the report written and not marked incomplete.
+        incomplete = incomplete_outputs(work)
+        return [name for name in names if os.path.exists(report(name)) and not
+                {os.path.normpath(os.path.join(out, "cases", name, step)) for step in ("extract", "report")} & incomplete]
+
+    # A phantom, not only the broken case (which is done at once), finished first.
+    while first.poll() is None and not [name for name in finished_cases() if name != "broken"]:
+        time.sleep(0.1)
     if first.poll() is not None:
         fail(f"snakemake ended (status {first.returncode}) before the first case was done; see {log.name}")
     os.killpg(first.pid, signal.SIGKILL)
     first.wait()
     log.close()
     incomplete = incomplete_outputs(work)
-    finished = [name for name in names if os.path.exists(report(name))
-                and not {os.path.normpath(os.path.join(out, "cases", name, step)) for step in ("extract", "report")} & incomplete]
-    if not finished:
-        fail("no case was finished when the run was killed")
+    finished = finished_cases()
     if len(finished) == len(names):
         fail("every case was finished when the run was killed: nothing left to resume")
     before = {name: [identity(os.path.join(out, "cases", name, step, "status.json")) for step in ("extract", "report")]
@@ -322,7 +327,8 @@ PartitionName=test Nodes={hostname} Default=YES MaxTime=INFINITE State=UP
         jobs = []
         for line in text.splitlines():
             fields = dict(item.split("=", 1) for item in line.split() if "=" in item)
-            jobs.append((fields.get("JobName", ""), fields.get("MinMemoryNode", ""), fields.get("JobState", "")))
+            jobs.append((fields.get("JobName", ""), fields.get("MinMemoryNode", ""), fields.get("JobState", ""),
+                         fields.get("TimeLimit", "")))
         return jobs
 
     def stop(self):
@@ -366,15 +372,18 @@ def run_slurm(tool, workflow, work, local_work):
             fail(f"Slurm ran {len(extract_jobs)} extract and {len(report_jobs)} report jobs, expected {len(names)} each: {jobs}")
         if any(job[2] != "COMPLETED" for job in extract_jobs + report_jobs):
             fail(f"not every Slurm job completed: {jobs}")
-        # Each extract job asked for what its estimate gives (mem_factor 1.5, floor 64 MB).
+        # Each extract job asked for what its estimate gives: memory 1.5 x the
+        # estimate (floor 64 MB here), time 10 min + 10 min per 100k tetrahedra.
         expected = []
         for name in names:
             with open(os.path.join(out, "cases", name, "estimate.json")) as stream:
                 estimate = json.load(stream)
-            expected.append(f"{max(64, math.ceil(1.5 * estimate.get('memory_bytes', 0) / 2**20))}M")
-        asked = [job[1] for job in extract_jobs]
+            minutes = math.ceil(10 + 10 * estimate.get("tetrahedra", 0) / 1e5)
+            expected.append((f"{max(64, math.ceil(1.5 * estimate.get('memory_bytes', 0) / 2**20))}M",
+                             f"{minutes // 60:02d}:{minutes % 60:02d}:00"))
+        asked = [(job[1], job[3]) for job in extract_jobs]
         if sorted(asked) != sorted(expected):
-            fail(f"the extract jobs asked for {sorted(asked)}, the estimates give {sorted(expected)}")
+            fail(f"the extract jobs asked for (memory, time) {sorted(asked)}, the estimates give {sorted(expected)}")
         for table in ("branches.csv", "branches.tsv", "cases.csv"):
             with open(os.path.join(out, "cohort", table), "rb") as mine, open(os.path.join(local_cohort, table), "rb") as theirs:
                 if mine.read() != theirs.read():
@@ -391,8 +400,8 @@ if __name__ == "__main__":
     if "--no-report" in sys.argv:
         sys.argv.remove("--no-report")
         REPORTS = False
-    elif not os.environ.get("DISPLAY") and not shutil.which("xvfb-run"):
-        print("note: no display and no xvfb-run: the workflow runs without the per-case reports")
+    elif not os.environ.get("DISPLAY") and not shutil.which("Xvfb"):
+        print("note: no display and no Xvfb: the workflow runs without the per-case reports")
         REPORTS = False
     if len(sys.argv) < 5 or sys.argv[1] not in ("local", "slurm") or (sys.argv[1] == "slurm" and len(sys.argv) < 6):
         print(__doc__, file=sys.stderr)
