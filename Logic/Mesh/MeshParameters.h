@@ -22,7 +22,7 @@ struct MeshParameters {
   // length over its radius (ComputeWallSizes, SizeField.h).
   enum class SizeField { Pressure, Centerline };
   SizeField Purpose = SizeField::Pressure;
-  double StraightCellsAcrossDiameter = 8;
+  double StraightCellsAcrossDiameter = 6;
   // Centerline only: WallRefinement where the cross-section does not change.
   // 8 and 1.25 by default, the same mesh as `flow`'s, until a coarser
   // setting is shown to keep the accuracy everywhere: measured on this
@@ -34,7 +34,7 @@ struct MeshParameters {
   // on the closed aorta; 8 and 1.25: 3.8 %, 4.6 %, under 0.4 %
   // (AortaOpenEndsAccuracyTest, PipelineAortaTest, PipelineOpenRimsTest).
   // --straight-cells-across / --straight-wall-refinement trade it for speed.
-  double StraightWallRefinement = 1.25;
+  double StraightWallRefinement = 3;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise TetGen refines it to the CellsAcrossDiameter size.

@@ -108,7 +108,9 @@ report)
   [ -s "$out/tree.json" ] || fail "no extract output in $out"
   runner=()
   if [ -n "$xvfb" ]; then
-    runner=("$xvfb" -a)
+    # -noreset: the report opens a window per picture, and an X server that
+    # resets when its last client leaves breaks the connection of the next.
+    runner=("$xvfb" -a -s "-noreset -screen 0 1280x1024x24")
   elif [ -z "${DISPLAY:-}" ]; then
     echo "SKIPPED: no X display and no xvfb-run (this VTK renders through X)"
     exit 77
