@@ -50,7 +50,7 @@ if(Slicer_DIR AND NOT Slicer_USE_PYTHONQT)
 endif()
 find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta)
 include(${ITK_USE_FILE})
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(${CMAKE_CURRENT_SOURCE_DIR}/CMake/FlowCenterlineEigen.cmake)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/CMake/FlowCenterlineTetGen.cmake)
 

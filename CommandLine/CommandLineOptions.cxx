@@ -104,9 +104,9 @@ Labelmap input (NRRD, NIfTI .nii/.nii.gz, MetaImage .mha/.mhd, Slicer .seg.nrrd)
 Mesh:
   --cells-across N         cells across the local vessel diameter inside the lumen (default 8)
   --straight-cells-across N  extract only: cells across where the cross-section does not change
-                           (default 8; at most --cells-across, which holds at bifurcations, stenoses;
-                           4 with --straight-wall-refinement 3 is about 2.5x fewer tetrahedra, less accurate)
-  --straight-wall-refinement F  extract only: --wall-refinement there (default 1.25)
+                           (default 6; at most --cells-across, which holds at bifurcations, stenoses;
+                           4 with --straight-wall-refinement 3 is fewer tetrahedra, less accurate)
+  --straight-wall-refinement F  extract only: --wall-refinement there (default 2)
   --min-cells-across N     the input surface is kept when it resolves this many (default 6);
                            coarser surfaces are refined to --cells-across
   --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)

@@ -24,17 +24,16 @@ struct MeshParameters {
   SizeField Purpose = SizeField::Pressure;
   double StraightCellsAcrossDiameter = 6;
   // Centerline only: WallRefinement where the cross-section does not change.
-  // 8 and 1.25 by default, the same mesh as `flow`'s, until a coarser
-  // setting is shown to keep the accuracy everywhere: measured on this
-  // machine, the centerline's distance from the truth jumps about with the
-  // straight-part mesh instead of growing smoothly. 4 and 3 (36k instead of
-  // 97k tetrahedra on VMTK's aorta): 5.0-5.2 % of R from VMTK's centerline on
-  // the open-ended aorta (bound 5 %); 6 and 1.5: 4.4-4.5 % there but 1.8 % of R
-  // (bound 1 %) on a straight tube with trimmed warped rims; 8 and 1.5: 4.96 %
-  // on the closed aorta; 8 and 1.25: 3.8 %, 4.6 %, under 0.4 %
-  // (AortaOpenEndsAccuracyTest, PipelineAortaTest, PipelineOpenRimsTest).
-  // --straight-cells-across / --straight-wall-refinement trade it for speed.
-  double StraightWallRefinement = 3;
+  // 6 and 2 by default (measured on this machine, with isobar centers
+  // projected across their normals, IsobarCenter::ProjectedCentroid): 2.6 %
+  // of R from VMTK's centerline on the open-ended aorta (bound 5 %), 3.2 % on
+  // the closed one (bound 5 %), every phantom and rim test within its bound
+  // (AortaOpenEndsAccuracyTest, PipelineAortaTest, Pipeline*Test). 6 and 3:
+  // 4.4 % on the open aorta; 4 and 2 or 4 and 3: a path end more than R from
+  // a sawtooth rim and points outside a tilted-rim torus. With area centroids
+  // 8 and 1.25 was needed. --straight-cells-across / --straight-wall-refinement
+  // trade accuracy for speed.
+  double StraightWallRefinement = 2;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise TetGen refines it to the CellsAcrossDiameter size.
