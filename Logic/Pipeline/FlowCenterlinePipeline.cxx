@@ -105,8 +105,10 @@ PipelineResult FlowCenterlinePipeline::RunFlow(vtkPolyData* surface, const Pipel
   return result;
 }
 
-PipelineParameters FlowCenterlinePipeline::ForCenterline(const PipelineParameters& parameters)
+PipelineParameters FlowCenterlinePipeline::StartCenterlineRun(const PipelineParameters& parameters)
 {
+  this->CancelFlag = false;
+  ValidateCenterlineParameters(parameters.Centerline);
   // The mesh serves the centerline here, not the pressure drop: fine only
   // where the cross-section changes (MeshParameters::SizeField).
   PipelineParameters centerline = parameters;
@@ -116,9 +118,7 @@ PipelineParameters FlowCenterlinePipeline::ForCenterline(const PipelineParameter
 
 PipelineResult FlowCenterlinePipeline::Run(vtkPolyData* surface, const PipelineParameters& parameters)
 {
-  this->CancelFlag = false;
-  ValidateCenterlineParameters(parameters.Centerline);
-  const PipelineParameters centerline = ForCenterline(parameters);
+  const PipelineParameters centerline = this->StartCenterlineRun(parameters);
   PipelineResult result;
   this->RunFlowStages(surface, centerline, result, 1.0);
   this->RunCenterlineStages(centerline, result);
@@ -128,9 +128,7 @@ PipelineResult FlowCenterlinePipeline::Run(vtkPolyData* surface, const PipelineP
 
 MemoryEstimate FlowCenterlinePipeline::EstimateRun(vtkPolyData* surface, const PipelineParameters& parameters)
 {
-  this->CancelFlag = false;
-  ValidateCenterlineParameters(parameters.Centerline);
-  const PipelineParameters centerline = ForCenterline(parameters);
+  const PipelineParameters centerline = this->StartCenterlineRun(parameters);
   PipelineResult result;
   this->CutBoundaries(surface, centerline, result, 1.0);
   return MemoryGuard::Estimate(result.Capped, centerline.Mesh);

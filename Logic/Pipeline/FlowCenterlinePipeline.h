@@ -71,7 +71,9 @@ public:
   MemoryEstimate EstimateRun(vtkPolyData* surface, const PipelineParameters& parameters);
 
 private:
-  static PipelineParameters ForCenterline(const PipelineParameters& parameters);
+  // Clears a past Cancel, checks the centerline parameters, and returns the
+  // parameters with the mesh sized for the centerline.
+  PipelineParameters StartCenterlineRun(const PipelineParameters& parameters);
   void CutBoundaries(vtkPolyData* surface, const PipelineParameters& parameters, PipelineResult& result, double share);
   void RunFlowStages(vtkPolyData* surface, const PipelineParameters& parameters, PipelineResult& result, double share);
   void RunCenterlineStages(const PipelineParameters& parameters, PipelineResult& result);
