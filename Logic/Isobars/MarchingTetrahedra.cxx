@@ -262,9 +262,14 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     piece.Pressure = levels[piece.Level];
     piece.Closed = !hasBoundaryEdge[p];
     Eigen::Vector3d weighted = Eigen::Vector3d::Zero(), plain = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
-    double area = 0;
+    double area = 0, edges = 0;
     for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
     {
+      const auto& tet = mesh.Tetrahedra[result.TriangleTetrahedron[i]];
+      for (int m = 0; m < 4; ++m)
+      {
+        for (int k = m + 1; k < 4; ++k) edges += (mesh.Points[tet[m]] - mesh.Points[tet[k]]).norm();
+      }
       const auto& triangle = result.Triangles[i];
       const Eigen::Vector3d& a = result.Points[triangle[0]];
       const Eigen::Vector3d& b = result.Points[triangle[1]];
@@ -279,6 +284,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     }
     piece.Area = area;
     piece.EquivalentRadius = std::sqrt(area / M_PI);
+    piece.CellSize = edges / (6.0 * std::max(1, piece.NumberOfTriangles));
     piece.MeanTriangleCenter = plain / std::max(1, piece.NumberOfTriangles);
     piece.AreaCentroid = area > 0 ? Eigen::Vector3d(weighted / area) : piece.MeanTriangleCenter;
     const double normalLength = normal.norm();

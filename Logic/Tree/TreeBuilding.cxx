@@ -33,6 +33,8 @@ void ValidateTreeParameters(const TreeParameters& p)
     "the junction back-off factor must be in [0, 10] radii, got " + std::to_string(p.JunctionBackoffFactor));
   require(std::isfinite(p.JunctionMergeFactor) && p.JunctionMergeFactor >= 0 && p.JunctionMergeFactor <= 10,
     "the junction merge factor must be in [0, 10] radii, got " + std::to_string(p.JunctionMergeFactor));
+  require(std::isfinite(p.MinimumRadiusPerCellSize) && p.MinimumRadiusPerCellSize >= 0 && p.MinimumRadiusPerCellSize <= 2,
+    "the minimum isobar radius must be in [0, 2] cell sizes, got " + std::to_string(p.MinimumRadiusPerCellSize));
   require(p.SmoothingIterations >= 0 && p.SmoothingIterations <= 100,
     "the number of smoothing iterations must be in [0, 100], got " + std::to_string(p.SmoothingIterations));
   require(std::isfinite(p.ThinningDistanceFactor) && p.ThinningDistanceFactor >= 0 && p.ThinningDistanceFactor < 10,
@@ -119,10 +121,11 @@ CenterlineTree BuildIsobarTree(const IsobarSet& isobars, const BoundaryList& bou
   {
     const IsobarPiece& piece = isobars.Pieces[p];
     if ((parameters.IgnoreClosedPieces && piece.Closed) || (parameters.IgnoreNonCrossSections && !piece.CrossSection) ||
-      !(piece.Area > 0))
+      !(piece.Area > 0) || piece.EquivalentRadius < parameters.MinimumRadiusPerCellSize * piece.CellSize)
     {
       continue;
     }
+
     CenterlineTreeNode node;
     node.Position = isobars.Center(static_cast<int>(p), parameters.Center);
     node.Pressure = piece.Pressure;

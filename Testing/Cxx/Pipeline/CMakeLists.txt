@@ -49,7 +49,7 @@ set(flatEndCases
   "trifurcation 0.1 20 0 given"
   "stenosis 0.05 0 0 given"
   "stenosis 0.05 45 0.05 auto"
-  "straight 0.125 20 0.07 auto"
+  "y 0.125 0 0.06 given"
   "y 0.125 45 0.06 auto")
 flowcenterline_add_test(PipelineFlatEndsTest SOURCES PipelineFlatEndsTest.cxx LIBRARIES FlowCenterlinePipeline
   ARGS straight 0.125 0 0 given)

@@ -100,7 +100,9 @@ tetgen-crash)
   [ -z "$(ls -A "$work/tmp")" ] || fail "TetGen's temporary files left in TMPDIR: $(ls -A "$work/tmp")"
   # Ctrl-C while TetGen runs (the terminal signals the tool and its helper):
   # exit 4, the earlier result untouched, TetGen's files removed.
-  TMPDIR="$work/tmp" "$tool" extract "$tube" "${tubeEnds[@]}" --cells-across 12 -o "$work/out" 2> "$work/err.txt" &
+  # A fine mesh everywhere, so that TetGen is still running when the signal comes.
+  TMPDIR="$work/tmp" "$tool" extract "$tube" "${tubeEnds[@]}" --cells-across 16 --straight-cells-across 16 \
+    --straight-wall-refinement 1.25 -o "$work/out" 2> "$work/err.txt" &
   pid=$!
   for _ in $(seq 1 1200); do
     grep -q "TetGen -" "$work/err.txt" 2>/dev/null && break
