@@ -1,6 +1,7 @@
 add_library(FlowCenterlineCore STATIC
   Errors.cxx
   Progress.cxx
+  TetFaces.cxx
   TetMesh.cxx
   CenterlineResult.cxx
   AtomicFile.cxx

@@ -7,7 +7,6 @@ add_library(FlowCenterlineIsobars STATIC
   PressureSampleTetrahedralization.cxx
   TetMeshLocator.cxx
   TetrahedronQuality.cxx
-  TetFaces.cxx
 )
 target_include_directories(FlowCenterlineIsobars PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(FlowCenterlineIsobars PUBLIC FlowCenterlineCore VTK::CommonCore VTK::CommonDataModel)

@@ -262,6 +262,9 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     piece.Pressure = levels[piece.Level];
     piece.Closed = !hasBoundaryEdge[p];
     Eigen::Vector3d weighted = Eigen::Vector3d::Zero(), plain = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    // sum of center x areaVector^T: times the normal, once known, the
+    // triangles' centers weighted by their area projected on it.
+    Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
     double area = 0, edges = 0;
     for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
     {
@@ -280,6 +283,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
       weighted += triangleArea * center;
       plain += center;
       normal += areaVector;
+      moments += center * areaVector.transpose();
       area += triangleArea;
     }
     piece.Area = area;
@@ -290,21 +294,9 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     const double normalLength = normal.norm();
     piece.Normal = normalLength > 0 ? Eigen::Vector3d(normal / normalLength) : Eigen::Vector3d::Zero();
     piece.Flatness = area > 0 ? normalLength / area : 1;
-    // sum(areaVector) . Normal = |sum(areaVector)| > 0 whenever Normal is set.
-    piece.ProjectedCentroid = piece.AreaCentroid;
-    if (normalLength > 0)
-    {
-      Eigen::Vector3d projected = Eigen::Vector3d::Zero();
-      for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
-      {
-        const auto& triangle = result.Triangles[i];
-        const Eigen::Vector3d& a = result.Points[triangle[0]];
-        const Eigen::Vector3d& b = result.Points[triangle[1]];
-        const Eigen::Vector3d& c = result.Points[triangle[2]];
-        projected += 0.5 * (b - a).cross(c - a).dot(piece.Normal) * (a + b + c) / 3.0;
-      }
-      piece.ProjectedCentroid = projected / normalLength;
-    }
+    // Divided by sum(areaVector) . Normal = |sum(areaVector)|, the projected area.
+    piece.ProjectedCentroid =
+      normalLength > 0 ? Eigen::Vector3d(moments * piece.Normal / normalLength) : piece.AreaCentroid;
   }
   progress.Check();
   MarkCrossSections(result, mesh, pressure);

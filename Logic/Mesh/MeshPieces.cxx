@@ -4,6 +4,7 @@
 #include "DisjointSets.h"
 #include "Errors.h"
 #include "FaceKey.h"
+#include "TetFaces.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -28,30 +29,26 @@ std::string DroppedMeshPieces::Describe() const
 DroppedMeshPieces KeepInletPiece(TetMesh& mesh)
 {
   const int n = mesh.NumberOfTetrahedra();
-  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
-  // Union of tetrahedra through shared faces; each face's first tetrahedron.
+  // Tetrahedra joined through the faces they share; each boundary face's
+  // piece through the one tetrahedron it bounds.
+  const TetFaces tetFaces = FindTetFaces(mesh);
   DisjointSets pieces(n);
-  std::unordered_map<FaceKey, int, FaceKeyHash> firstTet;
-  firstTet.reserve(static_cast<size_t>(n) * 3);
-  for (int t = 0; t < n; ++t)
+  for (const TetFaces::Shared& face : tetFaces.Interior)
   {
-    const auto& tet = mesh.Tetrahedra[t];
-    for (const auto& c : faceCorners)
-    {
-      auto [it, inserted] = firstTet.emplace(SortedFaceKey(tet[c[0]], tet[c[1]], tet[c[2]]), t);
-      if (!inserted)
-      {
-        pieces.Join(t, it->second);
-      }
-    }
+    pieces.Join(face.T, face.U);
   }
-  // The piece of each boundary face, through the tetrahedron it bounds.
+  std::unordered_map<FaceKey, int, FaceKeyHash> boundaryTet;
+  boundaryTet.reserve(tetFaces.Boundary.size());
+  for (const TetFaces::Single& face : tetFaces.Boundary)
+  {
+    boundaryTet.emplace(FaceKey{ face.Vertices[0], face.Vertices[1], face.Vertices[2] }, face.T);
+  }
   std::vector<int> facePiece(mesh.Faces.size(), -1);
   for (size_t f = 0; f < mesh.Faces.size(); ++f)
   {
     const auto& face = mesh.Faces[f];
-    auto it = firstTet.find(SortedFaceKey(face[0], face[1], face[2]));
-    if (it != firstTet.end())
+    auto it = boundaryTet.find(SortedFaceKey(face[0], face[1], face[2]));
+    if (it != boundaryTet.end())
     {
       facePiece[f] = pieces.Find(it->second);
     }
@@ -99,10 +96,15 @@ DroppedMeshPieces KeepInletPiece(TetMesh& mesh)
   }
   dropped.Pieces = static_cast<int>(pieceVolume.size());
   int largest = -1;
+  double largestVolume = -1;
   for (const auto& [piece, volume] : pieceVolume)
   {
     dropped.Volume += volume;
-    if (largest < 0 || volume > pieceVolume[largest]) largest = piece;
+    if (volume > largestVolume)
+    {
+      largest = piece;
+      largestVolume = volume;
+    }
   }
   dropped.Sample = mesh.Points[mesh.Tetrahedra[largest][0]];
 

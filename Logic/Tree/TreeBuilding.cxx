@@ -125,7 +125,6 @@ CenterlineTree BuildIsobarTree(const IsobarSet& isobars, const BoundaryList& bou
     {
       continue;
     }
-
     CenterlineTreeNode node;
     node.Position = isobars.Center(static_cast<int>(p), parameters.Center);
     node.Pressure = piece.Pressure;
