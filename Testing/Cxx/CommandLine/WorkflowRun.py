@@ -90,9 +90,21 @@ def identity(path):
 
 def incomplete_outputs(work):
     """Outputs snakemake's bookkeeping marks as started but not finished."""
+    # Snakemake names each record by the base64 of the output's path, split
+    # into folders prefixed with "@" when it is longer than a file name may be
+    # (deep checkouts); other files there (migration_underway) are not records.
     folder = os.path.join(work, ".snakemake", "incomplete")
-    names = os.listdir(folder) if os.path.isdir(folder) else []
-    return {os.path.normpath(base64.urlsafe_b64decode(name.encode()).decode()) for name in names}
+    result = set()
+    for root, _, names in os.walk(folder):
+        prefix = "".join(part[1:] for part in os.path.relpath(root, folder).split(os.sep)
+                         if part.startswith("@"))
+        for name in names:
+            try:
+                path = base64.urlsafe_b64decode((prefix + name).encode()).decode()
+            except (ValueError, UnicodeDecodeError):
+                continue
+            result.add(os.path.normpath(path))
+    return result
 
 
 def read_csv(path):
