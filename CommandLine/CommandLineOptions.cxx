@@ -108,7 +108,7 @@ Mesh:
                            4 with --straight-wall-refinement 3 is fewer tetrahedra, less accurate)
   --straight-wall-refinement F  extract only: --wall-refinement there (default 2)
   --min-cells-across N     the input surface is kept when it resolves this many (default 6);
-                           coarser surfaces are refined to --cells-across
+                           the wall of a coarser surface is refined to this many
   --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)
   --radius-edge-ratio F    TetGen quality bound, > 1.1 (default 1.5)
   --max-edge MM            upper bound on edge lengths, mm (default: none)

@@ -200,9 +200,14 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     {
       surface->GetPoint(v, in.pointlist + 3 * v);
       // With a kept surface the wall triangles already fix the size there; the
-      // metric lets cells grow toward the axis. Otherwise the metric must also
-      // drive the refinement of the boundary itself.
-      in.pointmtrlist[v] = MetricPerEdgeLength * (keepSurface ? sizes.AxisEdgeLength[v] : wallSize[v]);
+      // metric lets cells grow toward the axis. Otherwise the metric also
+      // drives the refinement of the wall itself, to the size a kept surface
+      // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
+      // interior from the wall, and refining a coarse wall to
+      // CellsAcrossDiameter cost 1.9 times the tetrahedra (736k instead of
+      // 390k on a decimated 12-outlet tree) for no gain in the tests' accuracy.
+      in.pointmtrlist[v] =
+        MetricPerEdgeLength * (keepSurface ? sizes.AxisEdgeLength[v] : minimumFactor * wallSize[v]);
     }
     in.numberoffacets = static_cast<int>(numberOfCells);
     in.facetlist = new tetgenio::facet[numberOfCells];

@@ -36,7 +36,8 @@ struct MeshParameters {
   double StraightWallRefinement = 2;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
-  // otherwise TetGen refines it to the CellsAcrossDiameter size.
+  // otherwise TetGen refines its wall to the MinimumCellsAcrossDiameter size
+  // and sizes the interior from it.
   double MinimumCellsAcrossDiameter = 6;
   // TetGen -q radius-edge ratio bound (> 1.1; smaller is better shaped, more cells).
   double RadiusEdgeRatio = 1.5;

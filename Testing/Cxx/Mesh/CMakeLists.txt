@@ -22,3 +22,5 @@ add_dependencies(TestTetGenHelper flowcenterline-tetgen)
 flowcenterline_add_test(TestMeshPieces SOURCES TestMeshPieces.cxx
   LIBRARIES FlowCenterlineMesh FlowCenterlinePhantoms)
 target_include_directories(TestMeshPieces PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Phantoms)
+flowcenterline_add_test(TestMeshCoarseWall SOURCES TestMeshCoarseWall.cxx
+  LIBRARIES FlowCenterlineMesh)
