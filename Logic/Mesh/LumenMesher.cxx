@@ -205,7 +205,8 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
       // interior from the wall, and refining a coarse wall to
       // CellsAcrossDiameter cost 1.9 times the tetrahedra (736k instead of
-      // 390k on a decimated 12-outlet tree) for no gain in the tests' accuracy.
+      // 390k on a decimated 12-outlet tree), with every accuracy test within
+      // its bound either way.
       in.pointmtrlist[v] =
         MetricPerEdgeLength * (keepSurface ? sizes.AxisEdgeLength[v] : minimumFactor * wallSize[v]);
     }
