@@ -87,8 +87,11 @@ int RunExtractCommand(int argc, char** argv)
   {
     total += stage.second;
   }
-  std::fprintf(stderr, "%zu branches, %zu outlets; %.2f s\n", result.Centerline.Branches.size(),
-    result.Centerline.Boundaries.size() - 1, total);
+  if (!options.Quiet)
+  {
+    std::fprintf(stderr, "%zu branches, %zu outlets; %.2f s\n", result.Centerline.Branches.size(),
+      result.Centerline.Boundaries.size() - 1, total);
+  }
   if (options.SummaryJson)
   {
     std::printf("%s\n", BuildSummaryJsonLine(result.Centerline, &result.Measurements, result.StageSeconds).c_str());

@@ -7,7 +7,8 @@
 //   FlowCenterlineCLI [--endpoints F.fcsv|F.mrk.json] [--auto-endpoints] [--output-folder DIR]
 //                     [advanced flags] SURFACE.vtp CENTERLINE.vtp MEASUREMENTS.csv
 //
-// The flags are `flowcenterline extract`'s; the run is that command's, with
+// The flags are `flowcenterline extract`'s (the description writes them with "_"
+// for "-", as Slicer requires; both are taken); the run is that command's, with
 // progress as Slicer reads it (<filter-progress> on standard output). Exit
 // status as flowcenterline's: 0, 1 usage, 2 bad input, 3 a stage failed, 4
 // interrupted.
@@ -17,12 +18,19 @@
 #include "FlowCenterlinePipeline.h"
 #include "RunSupport.h"
 
+#include <vtksys/SystemInformation.hxx>
+
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -68,6 +76,39 @@ void RequestInterrupt(int)
   fc::InterruptRequested = true;
 }
 
+// Test-only: FLOWCENTERLINE_CLI_TEST_FAULT=abort makes the run end as a crash
+// would (SIGABRT, after the first progress line), =hang makes it wait until
+// it is killed (writing its process id to test-pid.txt in the output folder),
+// so that the Slicer module's tests can check a crashing and a cancelled
+// compute. Unset in normal use.
+void ApplyTestFault(const std::string& outputFolder)
+{
+  const char* fault = std::getenv("FLOWCENTERLINE_CLI_TEST_FAULT");
+  if (!fault || !*fault)
+  {
+    return;
+  }
+  std::printf("<filter-progress>0.01</filter-progress>\n");
+  std::fflush(stdout);
+  if (!std::strcmp(fault, "abort"))
+  {
+    std::fprintf(stderr, "FlowCenterlineCLI: FLOWCENTERLINE_CLI_TEST_FAULT=abort: aborting\n");
+    std::fflush(stderr);
+    std::abort();
+  }
+  if (!std::strcmp(fault, "hang"))
+  {
+    if (!outputFolder.empty())
+    {
+      std::ofstream(fs::u8path(outputFolder) / "test-pid.txt") << vtksys::SystemInformation().GetProcessId() << "\n";
+    }
+    for (;;)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+}
+
 void CopyInto(const fs::path& from, const std::string& to)
 {
   std::error_code error;
@@ -86,7 +127,13 @@ int Run(int argc, char** argv)
   std::string outputFolder;
   for (int i = 1; i < argc; ++i)
   {
-    const std::string argument = argv[i];
+    // Slicer's description parser allows only letters, digits and "_" in a
+    // long flag: the description says --cells_across for extract's --cells-across.
+    std::string argument = argv[i];
+    if (argument.rfind("--", 0) == 0)
+    {
+      std::replace(argument.begin(), argument.end(), '_', '-');
+    }
     if (argument == "--output-folder" && i + 1 < argc)
     {
       outputFolder = argv[++i];
@@ -113,6 +160,8 @@ int Run(int argc, char** argv)
     return 1;
   }
 
+  ApplyTestFault(outputFolder);
+
   // extract into a fresh folder (the one asked for, or a temporary one),
   // then hand Slicer the two files it reads back.
   const bool keepFolder = !outputFolder.empty();
@@ -121,7 +170,8 @@ int Run(int argc, char** argv)
   // argv[0] as ours: flowcenterline-tetgen is looked for beside this program.
   std::vector<std::string> arguments = { argv[0], "extract", positional[0] };
   arguments.insert(arguments.end(), flags.begin(), flags.end());
-  arguments.insert(arguments.end(), { "-o", folder.u8string() });
+  // Quiet: Slicer logs anything on standard error as an error.
+  arguments.insert(arguments.end(), { "--quiet", "-o", folder.u8string() });
   std::vector<char*> extractArgv;
   for (std::string& argument : arguments)
   {

@@ -20,12 +20,13 @@
     <pointfile coordinateSystem="lps">
       <name>endpoints</name>
       <longflag>--endpoints</longflag>
+      <channel>input</channel>
       <label>Endpoints</label>
       <description><![CDATA[Points at the vessel ends: the unselected point is the inlet, the selected points are the outlets (as SlicerVMTK takes them). Empty: the open rims of the surface, or the ends found with Find endpoints.]]></description>
     </pointfile>
     <boolean>
       <name>autoEndpoints</name>
-      <longflag>--auto-endpoints</longflag>
+      <longflag>--auto_endpoints</longflag>
       <label>Find endpoints</label>
       <description><![CDATA[Find the ends of a closed surface (the widest is the inlet) when no endpoints are given.]]></description>
       <default>false</default>
@@ -37,7 +38,7 @@
       <channel>output</channel>
       <index>1</index>
     </geometry>
-    <table type="generic" fileExtensions=".csv">
+    <table fileExtensions=".csv">
       <name>measurementsTable</name>
       <label>Measurements</label>
       <description><![CDATA[Per branch: length, tortuosity, curvature, torsion and radii.]]></description>
@@ -46,7 +47,7 @@
     </table>
     <directory>
       <name>outputFolder</name>
-      <longflag>--output-folder</longflag>
+      <longflag>--output_folder</longflag>
       <label>Output folder</label>
       <description><![CDATA[Optional: every output of flowcenterline extract (curves/branch-N.mrk.json, tree.json, paths.vtp, surface.vtp, isobars.vtp).]]></description>
     </directory>
@@ -68,7 +69,7 @@
     </integer>
     <double>
       <name>linkFactor</name>
-      <longflag>--link-factor</longflag>
+      <longflag>--link_factor</longflag>
       <label>Link distance R' / radius</label>
       <description><![CDATA[Isobar centers closer than this many local radii are linked into the tree.]]></description>
       <default>@linkFactor@</default>
@@ -104,7 +105,7 @@
     </double>
     <double>
       <name>cellsAcross</name>
-      <longflag>--cells-across</longflag>
+      <longflag>--cells_across</longflag>
       <label>Mesh cells across the diameter</label>
       <description><![CDATA[Tetrahedra across the local vessel diameter at the wall.]]></description>
       <default>@cellsAcross@</default>
@@ -116,14 +117,14 @@
     </double>
     <boolean>
       <name>noIntersectionCheck</name>
-      <longflag>--no-intersection-check</longflag>
+      <longflag>--no_intersection_check</longflag>
       <label>Skip the self-intersection check</label>
       <description><![CDATA[Do not look for self-intersections of the surface before meshing (faster; for surfaces known to be clean).]]></description>
       <default>false</default>
     </boolean>
     <boolean>
       <name>navierStokes</name>
-      <longflag>--navier-stokes</longflag>
+      <longflag>--navier_stokes</longflag>
       <label>Navier-Stokes flow</label>
       <description><![CDATA[Solve Navier-Stokes instead of Stokes flow.]]></description>
       <default>false</default>
@@ -154,7 +155,7 @@
     </double>
     <double>
       <name>inletSpeed</name>
-      <longflag>--inlet-speed</longflag>
+      <longflag>--inlet_speed</longflag>
       <label>Inlet speed (mm/s)</label>
       <description><![CDATA[Mean speed of the inflow, normal to the inlet.]]></description>
       <default>@inletSpeed@</default>

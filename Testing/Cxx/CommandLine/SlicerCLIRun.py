@@ -70,12 +70,20 @@ for group in root.findall("parameters"):
             "default": element.findtext("default"),
             "extensions": (element.get("fileExtensions") or "").split(","),
         }
+        if element.tag == "table" and element.get("type") not in (None, "color"):
+            fail("table %s: Slicer's parser takes no type but \"color\"" % name)
 for name in ("inputSurface", "endpoints", "centerlineModel", "measurementsTable"):
     if name not in parameters:
         fail("no parameter " + name)
 for name, parameter in parameters.items():
     if parameter["index"] is None and not parameter["flag"]:
         fail(name + " has neither an index nor a flag")
+    # What Slicer's ModuleDescriptionParser accepts (the schema allows more):
+    # a parameter it rejects makes the whole description fail to load.
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+        fail("parameter name %r: Slicer accepts only letters, digits and _" % name)
+    if parameter["flag"] and not re.fullmatch(r"--[A-Za-z_][A-Za-z0-9_]*", parameter["flag"]):
+        fail("long flag %r of %s: Slicer accepts only letters, digits and _" % (parameter["flag"], name))
 
 
 def command_line(values):
