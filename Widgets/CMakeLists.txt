@@ -14,6 +14,7 @@ endforeach()
 
 set(_fc_widgets_classes
   qFlowCenterlineParametersWidget
+  qFlowCenterlineRunner
   qFlowCenterlinePipelineRunner
   qFlowCenterlineSceneWidget
   qFlowCenterlinePanelWidget

@@ -73,11 +73,29 @@ qFlowCenterlinePanelWidget::qFlowCenterlinePanelWidget(QWidget* parent)
   , Runner(new qFlowCenterlinePipelineRunner(this))
 {
   this->buildUi();
-  connect(this->Runner, &qFlowCenterlinePipelineRunner::progressChanged, this, &qFlowCenterlinePanelWidget::onProgress);
-  connect(this->Runner, &qFlowCenterlinePipelineRunner::succeeded, this, &qFlowCenterlinePanelWidget::onSucceeded);
-  connect(this->Runner, &qFlowCenterlinePipelineRunner::failed, this, &qFlowCenterlinePanelWidget::onFailed);
-  connect(this->Runner, &qFlowCenterlinePipelineRunner::cancelled, this, &qFlowCenterlinePanelWidget::onCancelled);
-  connect(this->Runner, &qFlowCenterlinePipelineRunner::finished, this, &qFlowCenterlinePanelWidget::onRunnerFinished);
+  this->setJobRunner(nullptr);
+}
+
+void qFlowCenterlinePanelWidget::setJobRunner(qFlowCenterlineRunner* runner)
+{
+  if (!runner)
+  {
+    runner = this->Runner;
+  }
+  if (runner == this->Job || this->isRunning())
+  {
+    return;
+  }
+  if (this->Job)
+  {
+    disconnect(this->Job, nullptr, this, nullptr);
+  }
+  this->Job = runner;
+  connect(this->Job, &qFlowCenterlineRunner::progressChanged, this, &qFlowCenterlinePanelWidget::onProgress);
+  connect(this->Job, &qFlowCenterlineRunner::succeeded, this, &qFlowCenterlinePanelWidget::onSucceeded);
+  connect(this->Job, &qFlowCenterlineRunner::failed, this, &qFlowCenterlinePanelWidget::onFailed);
+  connect(this->Job, &qFlowCenterlineRunner::cancelled, this, &qFlowCenterlinePanelWidget::onCancelled);
+  connect(this->Job, &qFlowCenterlineRunner::finished, this, &qFlowCenterlinePanelWidget::onRunnerFinished);
   this->updateButtons();
 }
 
@@ -376,7 +394,7 @@ void qFlowCenterlinePanelWidget::setSurface(vtkPolyData* surface, const QString&
 {
   if (this->isRunning())
   {
-    this->Runner->cancel();
+    this->Job->cancel();
   }
   this->Surface = surface;
   this->SurfaceName = name;
@@ -604,7 +622,7 @@ bool qFlowCenterlinePanelWidget::apply()
   this->setResult(nullptr);
   this->Progress->setValue(0);
   this->ProgressLabel->setText(tr("Starting"));
-  if (!this->Runner->start(this->Surface, this->parameters()))
+  if (!this->Job->start(this->Surface, this->parameters()))
   {
     return false;
   }
@@ -618,13 +636,13 @@ void qFlowCenterlinePanelWidget::cancel()
   if (this->isRunning())
   {
     this->ProgressLabel->setText(tr("Cancelling..."));
-    this->Runner->cancel();
+    this->Job->cancel();
   }
 }
 
 bool qFlowCenterlinePanelWidget::isRunning() const
 {
-  return this->Runner->isRunning();
+  return this->Job && this->Job->isRunning();
 }
 
 void qFlowCenterlinePanelWidget::clearResult()
@@ -638,7 +656,7 @@ void qFlowCenterlinePanelWidget::clearResult()
 
 void qFlowCenterlinePanelWidget::onProgress(const QString& stage, double fraction, const QString& detail)
 {
-  if (this->Runner->isRunning())
+  if (this->Job->isRunning())
   {
     // QProgressBar::setValue repaints at once, which redraws a window with
     // OpenGL views in it synchronously; deferred, bar and label repaint in one pass.
@@ -655,7 +673,7 @@ void qFlowCenterlinePanelWidget::onSucceeded()
   this->Progress->setValue(1000);
   this->Progress->setFormat(tr("%p% Done"));
   this->ProgressLabel->setText(tr("Done"));
-  this->setResult(this->Runner->result());
+  this->setResult(this->Job->result());
   emit this->runFinished(true);
 }
 

@@ -99,7 +99,12 @@ public:
   QProgressBar* progressBar() const { return this->Progress; }
   QLabel* progressLabel() const { return this->ProgressLabel; }
   QCheckBox* isobarsCheckBox() const { return this->ShowIsobars; }
+  // The in-process runner (its settings apply whenever it is the job runner).
   qFlowCenterlinePipelineRunner* runner() const { return this->Runner; }
+  // What Apply runs the job through: runner() unless a host sets another
+  // (Slicer: the CLI process); null restores runner(). Ignored while running.
+  void setJobRunner(qFlowCenterlineRunner* runner);
+  qFlowCenterlineRunner* jobRunner() const { return this->Job; }
 
 signals:
   // Emitted by apply() before it looks at the surface and endpoints: a host
@@ -137,6 +142,7 @@ private:
   QString SurfaceName;
   std::vector<Eigen::Vector3d> Endpoints;
   qFlowCenterlinePipelineRunner* Runner = nullptr;
+  qFlowCenterlineRunner* Job = nullptr; // Runner or the host's
   std::shared_ptr<const qFlowCenterlineRunResult> Result;
 
   bool InputFromHost = false;

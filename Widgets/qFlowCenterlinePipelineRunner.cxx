@@ -48,7 +48,7 @@ vtkSmartPointer<vtkPolyData> DisplayIsobars(const fc::PipelineResult& result, in
 } // namespace
 
 qFlowCenterlinePipelineRunner::qFlowCenterlinePipelineRunner(QObject* parent)
-  : QObject(parent)
+  : qFlowCenterlineRunner(parent)
   , ProgressTimer(new QTimer(this))
 {
   this->ProgressTimer->setSingleShot(true);

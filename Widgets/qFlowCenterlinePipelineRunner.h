@@ -7,13 +7,10 @@
 // OpenGL). cancel() stops the run at the pipeline's next check.
 #include "Errors.h"
 #include "FlowCenterlinePipeline.h"
+#include "qFlowCenterlineRunner.h"
 
 #include <QElapsedTimer>
-#include <QObject>
 #include <QString>
-
-#include <vtkPolyData.h>
-#include <vtkSmartPointer.h>
 
 #include <atomic>
 #include <memory>
@@ -23,15 +20,7 @@ class QThread;
 class QTimer;
 struct qFlowCenterlineProgressMailbox;
 
-// What a successful run leaves for display and export.
-struct qFlowCenterlineRunResult {
-  fc::PipelineResult Pipeline;
-  // Isobaric surfaces on a few uniform pressure levels, for display only
-  // (cell array "Pressure"); null when they could not be computed.
-  vtkSmartPointer<vtkPolyData> Isobars;
-};
-
-class FC_WIDGETS_EXPORT qFlowCenterlinePipelineRunner : public QObject {
+class FC_WIDGETS_EXPORT qFlowCenterlinePipelineRunner : public qFlowCenterlineRunner {
   Q_OBJECT
 public:
   // Shortest time between two progressChanged signals.
@@ -55,25 +44,14 @@ public:
 
   // Copies the surface and starts; false (and nothing happens) when a run is
   // already going.
-  bool start(vtkPolyData* surface, const fc::PipelineParameters& parameters);
-  bool isRunning() const { return this->Thread != nullptr; }
+  bool start(vtkPolyData* surface, const fc::PipelineParameters& parameters) override;
+  bool isRunning() const override { return this->Thread != nullptr; }
 
   // The last successful run (null before the first or after a failed one).
-  std::shared_ptr<const qFlowCenterlineRunResult> result() const { return this->Result; }
+  std::shared_ptr<const qFlowCenterlineRunResult> result() const override { return this->Result; }
 
 public slots:
-  void cancel();
-
-signals:
-  void started();
-  // overallFraction 0..1 over the whole run.
-  void progressChanged(const QString& stage, double overallFraction, const QString& detail);
-  void succeeded();
-  // message says what went wrong and what to change.
-  void failed(const QString& message);
-  void cancelled();
-  // After succeeded / failed / cancelled, once the worker thread is gone.
-  void finished();
+  void cancel() override;
 
 private:
   enum class Outcome { Succeeded, Failed, Cancelled };

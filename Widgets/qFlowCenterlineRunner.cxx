@@ -1,0 +1,8 @@
+#include "qFlowCenterlineRunner.h"
+
+qFlowCenterlineRunner::qFlowCenterlineRunner(QObject* parent)
+  : QObject(parent)
+{
+}
+
+qFlowCenterlineRunner::~qFlowCenterlineRunner() = default;
