@@ -93,6 +93,16 @@ if(Slicer_DIR)
   if(NOT TARGET ${FLOWCENTERLINE_WIDGETS_LIBRARY})
     message(FATAL_ERROR "The Slicer module needs the Widgets/ panel: ${_fc_qt} and VTK::GUISupportQt were not found")
   endif()
+  # With Slicer's CLI support, Apply runs FlowCenterlineCLI through Slicer's
+  # CLI logic; without it the panel computes in Slicer's process.
+  set(_fc_module_cli_srcs "")
+  set(_fc_module_cli_moc_srcs "")
+  set(_fc_module_cli_libraries "")
+  if(Slicer_BUILD_CLI_SUPPORT)
+    set(_fc_module_cli_srcs qSlicerFlowCenterlineCLIRunner.cxx qSlicerFlowCenterlineCLIRunner.h)
+    set(_fc_module_cli_moc_srcs qSlicerFlowCenterlineCLIRunner.h)
+    set(_fc_module_cli_libraries qSlicerBaseQTCLI)
+  endif()
   slicerMacroBuildLoadableModule(
     NAME ${MODULE_NAME}
     TITLE "Flow Centerline"
@@ -103,8 +113,11 @@ if(Slicer_DIR)
     SRCS
       qSlicerFlowCenterlineModule.cxx qSlicerFlowCenterlineModule.h
       qSlicerFlowCenterlineModuleWidget.cxx qSlicerFlowCenterlineModuleWidget.h
+      ${_fc_module_cli_srcs}
     MOC_SRCS qSlicerFlowCenterlineModule.h qSlicerFlowCenterlineModuleWidget.h
+      ${_fc_module_cli_moc_srcs}
     TARGET_LIBRARIES vtkSlicer${MODULE_NAME}ModuleLogic ${FLOWCENTERLINE_WIDGETS_LIBRARY} qSlicerMarkupsModuleWidgets
+      ${_fc_module_cli_libraries}
     RESOURCES Resources/qSlicerFlowCenterlineModule.qrc
     WITH_GENERIC_TESTS
     )

@@ -8,6 +8,11 @@
 
 #include "Errors.h"
 
+#include <vtkSlicerConfigure.h> // Slicer_BUILD_CLI_SUPPORT
+#ifdef Slicer_BUILD_CLI_SUPPORT
+#include "qSlicerFlowCenterlineCLIRunner.h"
+#endif
+
 #include <qMRMLNodeComboBox.h>
 #include <qMRMLSegmentSelectorWidget.h>
 #include <qSlicerMarkupsPlaceWidget.h>
@@ -52,6 +57,10 @@ public:
   QCheckBox* FlowModelCheckBox = nullptr;
   qMRMLNodeComboBox* FlowModelSelector = nullptr;
   qFlowCenterlinePanelWidget* Panel = nullptr;
+#ifdef Slicer_BUILD_CLI_SUPPORT
+  // Apply runs the FlowCenterlineCLI process through Slicer's CLI logic.
+  qSlicerFlowCenterlineCLIRunner* CLIRunner = nullptr;
+#endif
   bool Updating = false;
 };
 
@@ -145,6 +154,16 @@ void qSlicerFlowCenterlineModuleWidget::setup()
     d->Panel->runner()->setTetGenExecutable(qSlicerFlowCenterlineModule::FindTetGenExecutable(this->module()->path()));
   }
   layout->addWidget(d->Panel);
+#ifdef Slicer_BUILD_CLI_SUPPORT
+  d->CLIRunner = new qSlicerFlowCenterlineCLIRunner(this);
+  d->CLIRunner->setObjectName("FlowCenterlineCLIRunner");
+  if (this->module())
+  {
+    d->CLIRunner->setExecutable(qSlicerFlowCenterlineCLIRunner::findExecutable(this->module()->path()));
+  }
+  d->CLIRunner->setMRMLScene(this->mrmlScene());
+  d->Panel->setJobRunner(d->CLIRunner);
+#endif
 
   for (qMRMLNodeComboBox* selector : { d->InputSelector, d->EndpointsSelector, d->CenterlineModelSelector,
          d->TableSelector, d->FlowModelSelector })
@@ -193,9 +212,26 @@ void qSlicerFlowCenterlineModuleWidget::exit()
   this->Superclass::exit();
 }
 
+qFlowCenterlineRunner* qSlicerFlowCenterlineModuleWidget::cliRunner() const
+{
+#ifdef Slicer_BUILD_CLI_SUPPORT
+  Q_D(const qSlicerFlowCenterlineModuleWidget);
+  return d->CLIRunner;
+#else
+  return nullptr;
+#endif
+}
+
 void qSlicerFlowCenterlineModuleWidget::setMRMLScene(vtkMRMLScene* scene)
 {
   this->Superclass::setMRMLScene(scene);
+#ifdef Slicer_BUILD_CLI_SUPPORT
+  Q_D(qSlicerFlowCenterlineModuleWidget);
+  if (d->CLIRunner)
+  {
+    d->CLIRunner->setMRMLScene(scene);
+  }
+#endif
   this->qvtkReconnect(scene, vtkMRMLScene::StartCloseEvent, this, SLOT(onSceneStartClose()));
   this->qvtkReconnect(scene, vtkMRMLScene::EndCloseEvent, this, SLOT(onSceneEndClose()));
   this->qvtkReconnect(scene, vtkMRMLScene::EndImportEvent, this, SLOT(onSceneEndImport()));
@@ -392,6 +428,12 @@ void qSlicerFlowCenterlineModuleWidget::onAboutToApply()
     return;
   }
   this->onParametersChanged();
+#ifdef Slicer_BUILD_CLI_SUPPORT
+  // The flow field (the tetrahedral mesh with pressure and velocity) is not
+  // among the CLI's outputs: a run that keeps it computes in Slicer's process
+  // (TetGen still in its helper process).
+  d->Panel->setJobRunner(d->ParameterNode->GetCreateFlowModel() ? nullptr : d->CLIRunner);
+#endif
   const fc::ScopedMessagePointFrame messageFrame(fc::MessagePointFrame::SlicerRas);
   try
   {

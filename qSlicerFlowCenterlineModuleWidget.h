@@ -3,13 +3,17 @@
 // segmentation and segment), the endpoint point list with Slicer's place
 // widget, and the output nodes, above the Widgets/ panel that holds the
 // parameters, Apply / Cancel with progress, the branch table and the exports.
-// The pipeline runs in the panel's worker thread; the result is written into
-// the scene by vtkSlicerFlowCenterlineLogic in the GUI thread.
+// With Slicer's CLI support the pipeline runs as the FlowCenterlineCLI
+// process through Slicer's CLI logic (a crash there leaves Slicer running);
+// without it, and for runs that keep the flow field, in the panel's worker
+// thread. Either way the result is written into the scene by
+// vtkSlicerFlowCenterlineLogic in the GUI thread.
 #include "qSlicerAbstractModuleWidget.h"
 #include "qSlicerFlowCenterlineModuleExport.h"
 
 class qSlicerFlowCenterlineModuleWidgetPrivate;
 class qFlowCenterlinePanelWidget;
+class qFlowCenterlineRunner;
 class vtkMRMLFlowCenterlineParametersNode;
 class vtkMRMLNode;
 
@@ -31,6 +35,10 @@ public:
 
   vtkMRMLFlowCenterlineParametersNode* parameterNode() const;
   qFlowCenterlinePanelWidget* panel() const;
+  // The runner Apply uses for the FlowCenterlineCLI process (a
+  // qSlicerFlowCenterlineCLIRunner); null when Slicer has no CLI support, and
+  // then the panel computes in Slicer's process.
+  qFlowCenterlineRunner* cliRunner() const;
 
 public slots:
   void setParameterNode(vtkMRMLNode* node);

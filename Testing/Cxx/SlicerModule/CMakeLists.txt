@@ -8,6 +8,9 @@ set(KIT_TEST_SRCS
   qSlicerFlowCenterlineModuleWidgetTest1.cxx
   vtkMRMLMarkupsJsonReadTest1.cxx
   )
+if(Slicer_BUILD_CLI_SUPPORT)
+  list(APPEND KIT_TEST_SRCS qSlicerFlowCenterlineModuleCLITest1.cxx)
+endif()
 slicerMacroConfigureModuleCxxTestDriver(
   NAME ${KIT}
   SOURCES ${KIT_TEST_SRCS}
@@ -17,6 +20,11 @@ slicerMacroConfigureModuleCxxTestDriver(
   )
 simple_test(vtkMRMLFlowCenterlineParametersNodeTest1)
 simple_test(vtkSlicerFlowCenterlineLogicTest1)
-simple_test(qSlicerFlowCenterlineModuleWidgetTest1)
+simple_test(qSlicerFlowCenterlineModuleWidgetTest1 $<TARGET_FILE:FlowCenterlineCLI>)
 simple_test(vtkMRMLMarkupsJsonReadTest1 ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(vtkSlicerFlowCenterlineLogicTest1 qSlicerFlowCenterlineModuleWidgetTest1 PROPERTIES TIMEOUT 600)
+if(Slicer_BUILD_CLI_SUPPORT)
+  # Apply through Slicer's CLI logic: a run, an aborting CLI, Cancel.
+  simple_test(qSlicerFlowCenterlineModuleCLITest1 $<TARGET_FILE:FlowCenterlineCLI>)
+  set_tests_properties(qSlicerFlowCenterlineModuleCLITest1 PROPERTIES TIMEOUT 600)
+endif()

@@ -8,6 +8,10 @@
 // - a scene saved with the parameter node and its outputs, loaded again, puts
 //   the panel on the loaded node, and a third run works.
 #include "qSlicerFlowCenterlineModule.h"
+#include <vtkSlicerConfigure.h> // Slicer_BUILD_CLI_SUPPORT
+#ifdef Slicer_BUILD_CLI_SUPPORT
+#include "qSlicerFlowCenterlineCLIRunner.h"
+#endif
 #include "qSlicerFlowCenterlineModuleWidget.h"
 
 #include "qFlowCenterlinePanelWidget.h"
@@ -289,12 +293,17 @@ int qSlicerFlowCenterlineModuleWidgetTest1(int argc, char* argv[])
 {
   qSlicerApplication app(argc, argv);
 
-  vtkNew<vtkMRMLScene> scene;
+  // The application's scene: Slicer's CLI logic loads a run's outputs through
+  // the application logic, into its scene (with its selection node).
+  vtkMRMLScene* scene = app.mrmlScene();
+  if (!scene->GetFirstNodeByClass("vtkMRMLSelectionNode"))
+  {
+    vtkNew<vtkMRMLSelectionNode> selection; // for the markups logic
+    selection->SetSingletonTag("Singleton");
+    scene->AddNode(selection);
+  }
   vtkNew<vtkSlicerMarkupsLogic> markupsLogic; // registers the markups node classes
   markupsLogic->SetMRMLScene(scene);
-  vtkNew<vtkMRMLSelectionNode> selection; // what Slicer's application logic adds, for the markups logic
-  selection->SetSingletonTag("Singleton");
-  scene->AddNode(selection);
 
   qSlicerFlowCenterlineModule module;
   module.setMRMLScene(scene);
@@ -308,6 +317,17 @@ int qSlicerFlowCenterlineModuleWidgetTest1(int argc, char* argv[])
   widget->show();
   widget->enter();
 
+  // argv[1]: FlowCenterlineCLI, which Apply runs when Slicer has CLI support
+  // (the module is not loaded from a folder here, so it cannot find it).
+#ifdef Slicer_BUILD_CLI_SUPPORT
+  if (argc >= 2)
+  {
+    if (auto* runner = qobject_cast<qSlicerFlowCenterlineCLIRunner*>(widget->cliRunner()))
+    {
+      runner->setExecutable(QString::fromLocal8Bit(argv[1]));
+    }
+  }
+#endif
   Fixture f;
   f.Scene = scene;
   f.Widget = widget;
