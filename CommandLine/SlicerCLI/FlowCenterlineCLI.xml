@@ -20,9 +20,9 @@
     <pointfile coordinateSystem="lps">
       <name>endpoints</name>
       <longflag>--endpoints</longflag>
-      <channel>input</channel>
       <label>Endpoints</label>
       <description><![CDATA[Points at the vessel ends: the unselected point is the inlet, the selected points are the outlets (as SlicerVMTK takes them). Empty: the open rims of the surface, or the ends found with Find endpoints.]]></description>
+      <channel>input</channel>
     </pointfile>
     <boolean>
       <name>autoEndpoints</name>

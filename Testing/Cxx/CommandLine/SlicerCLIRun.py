@@ -45,6 +45,13 @@ if xsd and os.path.exists(xsd) and shutil.which("xmllint"):
         schema = stream.read()
     schema = re.sub(r'(</xsd:complexContent>)\s*<xsd:attribute name="hidden" type="xsd:boolean"/>(\s*</xsd:complexType>)',
                     r'\1\2', schema)
+    # Its point file type has no <channel>, which Slicer's CLI logic needs to
+    # write the point list and pass its flag (Slicer's own CLIs, e.g.
+    # ExecutionModelTour, give one): allowed here as the last child.
+    schema = re.sub(r'(<xsd:complexType name="typedPointType" >\s*<xsd:complexContent>\s*<xsd:extension base="pointType">)',
+                    r'\1<xsd:sequence><xsd:element name="channel" minOccurs="0"><xsd:simpleType>'
+                    r'<xsd:restriction base="xsd:string"><xsd:enumeration value="input"/><xsd:enumeration value="output"/>'
+                    r'</xsd:restriction></xsd:simpleType></xsd:element></xsd:sequence>', schema)
     fixed = os.path.join(work, "ModuleDescription.xsd")
     with open(fixed, "w") as stream:
         stream.write(schema)
