@@ -9,6 +9,7 @@
 #include <vtkSlicerCLIModuleLogic.h>
 
 #include <vtkMRMLCommandLineModuleNode.h>
+#include <vtkMRMLDisplayNode.h>
 #include <vtkMRMLDisplayableNode.h>
 #include <vtkMRMLMarkupsFiducialNode.h>
 #include <vtkMRMLModelNode.h>
@@ -244,6 +245,24 @@ bool qSlicerFlowCenterlineCLIRunner::start(vtkPolyData* surface, const fc::Pipel
   auto* centerline = AddHiddenNode<vtkMRMLModelNode>(this->Scene, "FlowCenterline centerline");
   auto* table = AddHiddenNode<vtkMRMLTableNode>(this->Scene, "FlowCenterline measurements");
   run->TemporaryNodes = { input, endpoints, centerline, table };
+  // Not shown: Slicer's markups logic gives a new point list a visible display
+  // node, and reading the output model would give it one.
+  for (vtkMRMLDisplayableNode* displayable : { static_cast<vtkMRMLDisplayableNode*>(input),
+         static_cast<vtkMRMLDisplayableNode*>(endpoints), static_cast<vtkMRMLDisplayableNode*>(centerline) })
+  {
+    if (!displayable->GetDisplayNode())
+    {
+      displayable->CreateDefaultDisplayNodes();
+    }
+    for (int i = 0; i < displayable->GetNumberOfDisplayNodes(); ++i)
+    {
+      if (vtkMRMLDisplayNode* display = displayable->GetNthDisplayNode(i))
+      {
+        display->SetVisibility(false);
+        display->SetHideFromEditors(1);
+      }
+    }
+  }
 
   run->Node = vtkSmartPointer<vtkMRMLCommandLineModuleNode>::Take(logic->CreateNode());
   vtkMRMLCommandLineModuleNode* node = run->Node;
@@ -344,7 +363,13 @@ void qSlicerFlowCenterlineCLIRunner::finish()
   {
     // What the CLI said on stderr (a bad input names the problem there);
     // a crash leaves little or nothing.
-    const QString said = QString::fromStdString(node->GetErrorText()).trimmed();
+    QString said = QString::fromStdString(node->GetErrorText()).trimmed();
+    // Slicer's CLI logic heads the text with "<title> standard error:".
+    const QString heading = QString::fromStdString(node->GetModuleDescription().GetTitle()) + " standard error:";
+    if (said.startsWith(heading))
+    {
+      said = said.mid(heading.size()).trimmed();
+    }
     message = tr("The computation failed (%1 ended with an error; the scene was not changed).").arg(ModuleName);
     if (!said.isEmpty())
     {

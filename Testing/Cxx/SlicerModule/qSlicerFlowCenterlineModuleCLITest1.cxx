@@ -21,6 +21,8 @@
 #include <qSlicerApplication.h>
 
 #include <vtkMRMLCommandLineModuleNode.h>
+#include <vtkMRMLDisplayNode.h>
+#include <vtkMRMLDisplayableNode.h>
 #include <vtkMRMLMarkupsCurveNode.h>
 #include <vtkMRMLMarkupsFiducialNode.h>
 #include <vtkMRMLModelNode.h>
@@ -241,6 +243,23 @@ bool TestCancel(Fixture& f)
   const QString pid = pidLine.trimmed();
   FC_CLI_CHECK(!pid.isEmpty());
   FC_CLI_CHECK(f.Runner->cliNode()->GetStatus() == vtkMRMLCommandLineModuleNode::Running);
+  // The temporary nodes the run uses are not shown meanwhile.
+  int temporary = 0;
+  for (int i = 0; i < f.Scene->GetNumberOfNodes(); ++i)
+  {
+    auto* displayable = vtkMRMLDisplayableNode::SafeDownCast(f.Scene->GetNthNode(i));
+    const char* name = displayable ? displayable->GetName() : nullptr;
+    if (name && std::string(name).rfind("FlowCenterline ", 0) == 0)
+    {
+      ++temporary;
+      FC_CLI_CHECK(displayable->GetHideFromEditors());
+      for (int d = 0; d < displayable->GetNumberOfDisplayNodes(); ++d)
+      {
+        FC_CLI_CHECK(!displayable->GetNthDisplayNode(d)->GetVisibility());
+      }
+    }
+  }
+  FC_CLI_CHECK(temporary == 3); // input model, endpoints, centerline model
 #ifdef __linux__
   const std::filesystem::path process = std::filesystem::path("/proc") / pid.toStdString();
   FC_CLI_CHECK(std::filesystem::exists(process));
