@@ -45,6 +45,13 @@ if xsd and os.path.exists(xsd) and shutil.which("xmllint"):
         schema = stream.read()
     schema = re.sub(r'(</xsd:complexContent>)\s*<xsd:attribute name="hidden" type="xsd:boolean"/>(\s*</xsd:complexType>)',
                     r'\1\2', schema)
+    # Its point file type has no <channel>, which Slicer's CLI logic needs to
+    # write the point list and pass its flag (Slicer's own CLIs, e.g.
+    # ExecutionModelTour, give one): allowed here as the last child.
+    schema = re.sub(r'(<xsd:complexType name="typedPointType" >\s*<xsd:complexContent>\s*<xsd:extension base="pointType">)',
+                    r'\1<xsd:sequence><xsd:element name="channel" minOccurs="0"><xsd:simpleType>'
+                    r'<xsd:restriction base="xsd:string"><xsd:enumeration value="input"/><xsd:enumeration value="output"/>'
+                    r'</xsd:restriction></xsd:simpleType></xsd:element></xsd:sequence>', schema)
     fixed = os.path.join(work, "ModuleDescription.xsd")
     with open(fixed, "w") as stream:
         stream.write(schema)
@@ -70,12 +77,20 @@ for group in root.findall("parameters"):
             "default": element.findtext("default"),
             "extensions": (element.get("fileExtensions") or "").split(","),
         }
+        if element.tag == "table" and element.get("type") not in (None, "color"):
+            fail("table %s: Slicer's parser takes no type but \"color\"" % name)
 for name in ("inputSurface", "endpoints", "centerlineModel", "measurementsTable"):
     if name not in parameters:
         fail("no parameter " + name)
 for name, parameter in parameters.items():
     if parameter["index"] is None and not parameter["flag"]:
         fail(name + " has neither an index nor a flag")
+    # What Slicer's ModuleDescriptionParser accepts (the schema allows more):
+    # a parameter it rejects makes the whole description fail to load.
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+        fail("parameter name %r: Slicer accepts only letters, digits and _" % name)
+    if parameter["flag"] and not re.fullmatch(r"--[A-Za-z_][A-Za-z0-9_]*", parameter["flag"]):
+        fail("long flag %r of %s: Slicer accepts only letters, digits and _" % (parameter["flag"], name))
 
 
 def command_line(values):
