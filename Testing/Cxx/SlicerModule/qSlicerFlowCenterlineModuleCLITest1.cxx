@@ -9,6 +9,7 @@
 //   CLI node is Cancelled, the process is gone, the scene is as it was;
 // - a run after both works.
 #include "qSlicerFlowCenterlineCLIRunner.h"
+#include "qSlicerFlowCenterlineModuleTesting.h"
 #include "qSlicerFlowCenterlineModule.h"
 #include "qSlicerFlowCenterlineModuleWidget.h"
 
@@ -302,40 +303,14 @@ int qSlicerFlowCenterlineModuleCLITest1(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   qSlicerApplication app(argc, argv);
-
-  // The application's scene: Slicer's CLI logic loads a run's outputs through
-  // the application logic, into its scene (with its selection node).
-  vtkMRMLScene* scene = app.mrmlScene();
-  if (!scene->GetFirstNodeByClass("vtkMRMLSelectionNode"))
+  qSlicerFlowCenterlineModuleTesting module(app, argv[1]);
+  if (!module.Widget)
   {
-    vtkNew<vtkMRMLSelectionNode> selection; // for the markups logic
-    selection->SetSingletonTag("Singleton");
-    scene->AddNode(selection);
-  }
-  vtkNew<vtkSlicerMarkupsLogic> markupsLogic; // registers the markups node classes
-  markupsLogic->SetMRMLScene(scene);
-
-  qSlicerFlowCenterlineModule module;
-  module.setMRMLScene(scene);
-  module.logic();
-  auto* widget = dynamic_cast<qSlicerFlowCenterlineModuleWidget*>(module.widgetRepresentation());
-  if (!widget)
-  {
-    std::cerr << "no module widget" << std::endl;
     return EXIT_FAILURE;
   }
-  widget->show();
-  widget->enter();
-
   Fixture f;
-  f.Scene = scene;
-  f.Widget = widget;
-  f.Runner = qobject_cast<qSlicerFlowCenterlineCLIRunner*>(widget->cliRunner());
-  if (f.Runner)
-  {
-    f.Runner->setExecutable(QString::fromLocal8Bit(argv[1]));
-  }
-  const bool ok = Test(f);
-  widget->exit();
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  f.Scene = module.Scene;
+  f.Widget = module.Widget;
+  f.Runner = module.Runner;
+  return Test(f) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

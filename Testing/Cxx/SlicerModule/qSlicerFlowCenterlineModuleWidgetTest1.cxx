@@ -7,6 +7,7 @@
 //   a run, leaves the panel on a fresh parameter node, and a second run works;
 // - a scene saved with the parameter node and its outputs, loaded again, puts
 //   the panel on the loaded node, and a third run works.
+#include "qSlicerFlowCenterlineModuleTesting.h"
 #include "qSlicerFlowCenterlineModule.h"
 #include <vtkSlicerConfigure.h> // Slicer_BUILD_CLI_SUPPORT
 #ifdef Slicer_BUILD_CLI_SUPPORT
@@ -292,46 +293,14 @@ bool Test(Fixture& f)
 int qSlicerFlowCenterlineModuleWidgetTest1(int argc, char* argv[])
 {
   qSlicerApplication app(argc, argv);
-
-  // The application's scene: Slicer's CLI logic loads a run's outputs through
-  // the application logic, into its scene (with its selection node).
-  vtkMRMLScene* scene = app.mrmlScene();
-  if (!scene->GetFirstNodeByClass("vtkMRMLSelectionNode"))
+  // argv[1]: FlowCenterlineCLI, which Apply runs when Slicer has CLI support.
+  qSlicerFlowCenterlineModuleTesting module(app, argc >= 2 ? argv[1] : nullptr);
+  if (!module.Widget)
   {
-    vtkNew<vtkMRMLSelectionNode> selection; // for the markups logic
-    selection->SetSingletonTag("Singleton");
-    scene->AddNode(selection);
-  }
-  vtkNew<vtkSlicerMarkupsLogic> markupsLogic; // registers the markups node classes
-  markupsLogic->SetMRMLScene(scene);
-
-  qSlicerFlowCenterlineModule module;
-  module.setMRMLScene(scene);
-  module.logic(); // creates and registers the logic's node classes
-  auto* widget = dynamic_cast<qSlicerFlowCenterlineModuleWidget*>(module.widgetRepresentation());
-  if (!widget)
-  {
-    std::cerr << "no module widget" << std::endl;
     return EXIT_FAILURE;
   }
-  widget->show();
-  widget->enter();
-
-  // argv[1]: FlowCenterlineCLI, which Apply runs when Slicer has CLI support
-  // (the module is not loaded from a folder here, so it cannot find it).
-#ifdef Slicer_BUILD_CLI_SUPPORT
-  if (argc >= 2)
-  {
-    if (auto* runner = qobject_cast<qSlicerFlowCenterlineCLIRunner*>(widget->cliRunner()))
-    {
-      runner->setExecutable(QString::fromLocal8Bit(argv[1]));
-    }
-  }
-#endif
   Fixture f;
-  f.Scene = scene;
-  f.Widget = widget;
-  const bool ok = Test(f);
-  widget->exit();
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  f.Scene = module.Scene;
+  f.Widget = module.Widget;
+  return Test(f) ? EXIT_SUCCESS : EXIT_FAILURE;
 }
