@@ -50,8 +50,12 @@ set(flatEndCases
   "stenosis 0.05 0 0 given"
   "stenosis 0.05 45 0.05 auto"
   "y 0.125 0 0.06 given"
-  "y 0.125 45 0.06 auto"
-  "trifurcation 0.1 20 0.06 auto")
+  "y 0.125 45 0.06 auto")
+# Accuracy only, no code path the cases above miss: left out of the sanitizer
+# build, where it alone takes about 100 s, to keep CI inside its time.
+if(NOT FLOWCENTERLINE_ENABLE_SANITIZERS)
+  list(APPEND flatEndCases "trifurcation 0.1 20 0.06 auto")
+endif()
 flowcenterline_add_test(PipelineFlatEndsTest SOURCES PipelineFlatEndsTest.cxx LIBRARIES FlowCenterlinePipeline
   ARGS straight 0.125 0 0 given)
 foreach(case IN LISTS flatEndCases)
