@@ -8,6 +8,12 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
+namespace {
+// The folder, beside the module's library, that holds flowcenterline-tetgen
+// (Logic/Mesh/CMakeLists.txt puts it there).
+const char* const TetGenHelperFolder = "FlowCenterlineTools";
+} // namespace
+
 qSlicerFlowCenterlineModule::qSlicerFlowCenterlineModule(QObject* parent)
   : Superclass(parent)
 {
@@ -63,8 +69,8 @@ QStringList qSlicerFlowCenterlineModule::dependencies() const
 void qSlicerFlowCenterlineModule::setup()
 {
   this->Superclass::setup();
-  // TetGen runs in flowcenterline-tetgen, installed beside the module's
-  // library, so that a TetGen crash cannot end the Slicer session.
+  // TetGen runs in flowcenterline-tetgen, installed in a folder beside the
+  // module's library, so that a TetGen crash cannot end the Slicer session.
   if (auto* logic = vtkSlicerFlowCenterlineLogic::SafeDownCast(this->logic()))
   {
     logic->SetTetGenExecutable(FindTetGenExecutable(this->path()));
@@ -73,7 +79,12 @@ void qSlicerFlowCenterlineModule::setup()
 
 std::string qSlicerFlowCenterlineModule::FindTetGenExecutable(const QString& modulePath)
 {
-  const std::string beside = fc::FindTetGenExecutable({ QFileInfo(modulePath).absolutePath().toStdString() });
+  // In a folder of its own: Slicer takes every executable in a module folder
+  // for a CLI module (on Linux and macOS, any file without a "."), and
+  // reported this one as a module it failed to instantiate.
+  const QString moduleFolder = QFileInfo(modulePath).absolutePath();
+  const std::string beside = fc::FindTetGenExecutable(
+    { (moduleFolder + "/" + TetGenHelperFolder).toStdString(), moduleFolder.toStdString() });
   return beside.empty() ? fc::FindTetGenExecutableBeside(QCoreApplication::applicationFilePath().toStdString())
                         : beside;
 }

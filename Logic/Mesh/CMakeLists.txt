@@ -27,9 +27,12 @@ add_executable(flowcenterline-tetgen FlowCenterlineTetGen.cxx TetGenExchange.cxx
 target_include_directories(flowcenterline-tetgen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Core)
 target_link_libraries(flowcenterline-tetgen PRIVATE TetGen::TetGen)
 if(Slicer_DIR)
+  # In a folder of its own beside the module's library: Slicer takes every
+  # executable in a module folder for a CLI module and reports one that is not
+  # (qSlicerFlowCenterlineModule.cxx looks in this folder).
   set_target_properties(flowcenterline-tetgen PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${Slicer_QTLOADABLEMODULES_BIN_DIR})
-  install(TARGETS flowcenterline-tetgen RUNTIME DESTINATION ${Slicer_INSTALL_QTLOADABLEMODULES_BIN_DIR}
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${Slicer_QTLOADABLEMODULES_BIN_DIR}/FlowCenterlineTools)
+  install(TARGETS flowcenterline-tetgen RUNTIME DESTINATION ${Slicer_INSTALL_QTLOADABLEMODULES_BIN_DIR}/FlowCenterlineTools
     COMPONENT RuntimeLibraries)
 else()
   set_target_properties(flowcenterline-tetgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/CommandLine)
