@@ -6,7 +6,7 @@
 #include "LumenMesher.h"
 #include "TestingMacros.h"
 
-#include <Eigen/Geometry>
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -105,17 +105,6 @@ std::pair<double, double> WallEdges(const fc::TetMesh& mesh)
   return { longest, sum / std::max(1, count) };
 }
 
-double MeshVolume(const fc::TetMesh& mesh)
-{
-  double volume = 0;
-  for (const auto& tet : mesh.Tetrahedra)
-  {
-    const Eigen::Vector3d& a = mesh.Points[tet[0]];
-    volume += (mesh.Points[tet[1]] - a).dot((mesh.Points[tet[2]] - a).cross(mesh.Points[tet[3]] - a)) / 6;
-  }
-  return volume;
-}
-
 } // namespace
 
 int main()
@@ -140,7 +129,7 @@ int main()
     FC_CHECK(fineLongest <= 1.02 * 2.0 / 8);
     FC_CHECK(coarseMean > 1.15 * fineMean);
     FC_CHECK(coarse.NumberOfTetrahedra() < 0.8 * fine.NumberOfTetrahedra());
-    FC_CHECK_NEAR(MeshVolume(coarse), MeshVolume(fine), 1e-9 * MeshVolume(fine));
+    FC_CHECK_NEAR(coarse.Volume(), fine.Volume(), 1e-9 * fine.Volume());
     return EXIT_SUCCESS;
   });
 }
