@@ -1,4 +1,5 @@
 #include "VesselInput.h"
+#include "WallHoles.h"
 #include "Errors.h"
 #include "ModelFaces.h"
 #include "SurfaceComponents.h"
@@ -31,7 +32,8 @@ void NoteEnds(VesselInput& input, const std::string& kind, bool inletGiven)
   }
 }
 
-// Drops the stray pieces beside the vessel (KeepVesselComponent), with a note.
+// Drops the stray pieces beside the vessel (KeepVesselComponent), then closes
+// the holes in its wall (FillWallHoles), each with a note.
 void KeepVesselPiece(VesselInput& input, const std::vector<Eigen::Vector3d>& points, const std::string& what)
 {
   KeptComponent kept = KeepVesselComponent(input.Surface, points, what);
@@ -39,6 +41,11 @@ void KeepVesselPiece(VesselInput& input, const std::vector<Eigen::Vector3d>& poi
   {
     input.Surface = PrepareSurface(kept.Surface, what + " (stray pieces dropped)");
     input.Notes.insert(input.Notes.end(), kept.Notes.begin(), kept.Notes.end());
+  }
+  if (const WallHoleFilling holes = FillWallHoles(input.Surface); holes.Holes > 0)
+  {
+    input.Surface = holes.Surface;
+    input.Notes.push_back(DescribeFilledWallHoles(holes));
   }
 }
 

@@ -65,7 +65,8 @@ VesselInput LabelmapVesselInput(const BinaryLabelmap& labelmap, const VesselInpu
 // model has several faces); open rims (widest = inlet unless an inlet is
 // given); with AutoEndpoints, the tips of a closed surface. Small stray
 // pieces beside the vessel are dropped with a note (KeepVesselComponent: the
-// piece the endpoints are on, else the largest). Throws InputError naming
+// piece the endpoints are on, else the largest), and small holes in its wall
+// closed with a note (FillWallHoles). Throws InputError naming
 // what when a closed surface has no endpoints and no --auto-endpoints, when
 // two large pieces leave the vessel unsure, when outlets are given without an
 // inlet, or when fewer than two ends are found.

@@ -273,7 +273,10 @@ int main(int argc, char** argv)
       WriteStl(surface, "two-components.stl");
     }
 
-    // A hole in the wall: a few triangles in the middle removed.
+    // Holes in the wall: a few triangles in the middle removed (closed with
+    // a note, not bad input), and a gash across half the vessel (an open rim
+    // across the vessel that no endpoint is near: bad input).
+    for (const bool gash : { false, true })
     {
       auto surface = Copy(base);
       vtkNew<vtkCellArray> kept;
@@ -285,7 +288,7 @@ int main(int argc, char** argv)
       {
         double p[3];
         surface->GetPoint(pts[0], p);
-        if (removed < 4 && p[2] > 9 && p[2] < 11 && p[0] > 0)
+        if ((gash || removed < 4) && p[2] > 9 && p[2] < 11 && p[0] > 0)
         {
           ++removed;
           continue;
@@ -293,7 +296,7 @@ int main(int argc, char** argv)
         kept->InsertNextCell(npts, pts);
       }
       surface->SetPolys(kept);
-      WriteStl(surface, "hole-in-wall.stl");
+      WriteStl(surface, gash ? "hole-in-wall.stl" : "small-hole-in-wall.stl");
     }
 
     // Segmentations (label maps, 0.5 mm voxels).

@@ -25,6 +25,8 @@ flowcenterline_add_test(AortaOpenEndsAccuracyTest SOURCES AortaOpenEndsAccuracyT
   LIBRARIES FlowCenterlinePipeline VTK::IOXML)
 
 # Issue 13: flat marching-cubes ends used as caps, warped open rims trimmed.
+# Holes in the side of the wall are closed; vessel ends, however ragged, are not.
+flowcenterline_add_test(WallHolesTest SOURCES WallHolesTest.cxx LIBRARIES ${libraries} FlowCenterlinePhantoms)
 flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
   LIBRARIES ${libraries} FlowCenterlinePhantoms ARGS crossing)
 foreach(part flat ragged)

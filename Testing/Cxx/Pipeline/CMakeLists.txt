@@ -23,8 +23,8 @@ flowcenterline_add_test(PipelineAortaTest SOURCES PipelineAortaTest.cxx LIBRARIE
 flowcenterline_add_test(PipelineTablesTest SOURCES PipelineTablesTest.cxx LIBRARIES FlowCenterlinePipeline)
 
 # Issue 13 (items 3, 4): ModelFaceID models with several wall faces, labelmaps
-# and surfaces that fall into pieces, each with no extra flags.
-foreach(input modelfaces-one-wall modelfaces-walls modelfaces-walls-given surface-strays
+# and surfaces that fall into pieces or have holes in the wall, each with no extra flags.
+foreach(input modelfaces-one-wall modelfaces-walls modelfaces-walls-given surface-strays wall-holes
     labelmap-specks labelmap-diagonal labelmap-bridges threshold-noise)
   set(name PipelineInputsTest_${input})
   if(input STREQUAL modelfaces-one-wall)

@@ -159,6 +159,57 @@ inline vtkSmartPointer<vtkPolyData> WithStrayPieces(const fc::Phantom& phantom, 
   return fc::PrepareSurface(append->GetOutput(), "phantom with stray pieces");
 }
 
+// `surface` with the wall triangles removed whose centers lie within
+// `holeRadius` of each of `count` wall points (chosen by seed, away from the
+// phantom's ends, from each other and from narrowings): holes in the side of the wall, as an
+// export or a hand edit leaves them. Cell data (ModelFaceID) is kept.
+inline vtkSmartPointer<vtkPolyData> WithWallHoles(vtkPolyData* surface, const fc::Phantom& phantom, int count,
+  double holeRadius, unsigned int seed)
+{
+  std::mt19937 random(seed);
+  const vtkIdType n = surface->GetNumberOfPoints();
+  std::uniform_int_distribution<vtkIdType> pick(0, n - 1);
+  std::vector<Eigen::Vector3d> centers;
+  for (int attempt = 0; static_cast<int>(centers.size()) < count && attempt < 10000; ++attempt)
+  {
+    Eigen::Vector3d c;
+    surface->GetPoint(pick(random), c.data());
+    // Where the vessel has its full radius: a hole as wide as a stenosis's
+    // throat opens the vessel across, it is no hole in the wall.
+    bool clear = phantom.TrueRadiusAt(c) >= 0.9 * phantom.NominalRadius;
+    for (const Eigen::Vector3d& end : phantom.Endpoints) clear = clear && (c - end).norm() > 3 * phantom.NominalRadius;
+    for (const Eigen::Vector3d& other : centers) clear = clear && (c - other).norm() > 6 * holeRadius;
+    if (clear) centers.push_back(c);
+  }
+  vtkNew<vtkIdList> keep;
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(surface);
+  result->BuildLinks();
+  for (vtkIdType c = 0; c < result->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    result->GetCellPoints(c, npts, pts);
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      Eigen::Vector3d p;
+      result->GetPoint(pts[i], p.data());
+      mid += p / static_cast<double>(npts);
+    }
+    for (const Eigen::Vector3d& center : centers)
+    {
+      if ((mid - center).norm() < holeRadius)
+      {
+        result->DeleteCell(c);
+        break;
+      }
+    }
+  }
+  result->RemoveDeletedCells();
+  return fc::PrepareSurface(result, "phantom with holes in the wall");
+}
+
 // Voxel access on an image of unsigned char labels.
 struct VoxelGrid {
   vtkImageData* Image;

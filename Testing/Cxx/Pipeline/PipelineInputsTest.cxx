@@ -2,7 +2,7 @@
 // with no extra flags. SimVascular-style models with several wall faces (and
 // one), with and without given endpoints; labelmaps with specks, one-voxel
 // bridges, diagonal-only contacts and holes; a thresholded grey image with
-// noise; surfaces with stray pieces. Each gives one path per outlet, every
+// noise; surfaces with stray pieces or holes in the wall. Each gives one path per outlet, every
 // point inside the lumen, path ends within one radius of the vessel ends,
 // and a mean distance to the true axis within 1 % of R on surfaces, 3 % on
 // labelmaps (their staircase, as the voxelized-phantom tests allow).
@@ -212,6 +212,34 @@ int SurfaceStrays()
   return EXIT_SUCCESS;
 }
 
+// Holes in the side of the wall (a few triangles lost) are closed, with a
+// note, whether the endpoints are given (a closed Y) or taken from the open
+// rims (an open stenosis tube): neither counts them as vessel ends.
+int WallHoles()
+{
+  const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, Resolution);
+  const vtkSmartPointer<vtkPolyData> holed = fctest::WithWallHoles(y.ClosedSurface, y, 3, 0.3, 7);
+  FC_CHECK(fc::FindOpenRims(holed).size() == 3);
+  const fc::VesselInput input = fc::ResolveEndpoints(holed, GivenEndpoints(y), "Y with holes");
+  FC_CHECK(HasNote(input, "closed 3 small holes in the vessel wall"));
+  FC_CHECK(fc::FindOpenRims(input.Surface).empty());
+  FC_CHECK(Check({ "closed surface with holes in the wall", &y, Junction, 0.01, false }, input, Run(input, false)));
+
+  const fc::Phantom stenosis = fc::MakeStenosisTube(1.0, 12.0, 0.7, 4.0, Resolution);
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 2, 3 };
+  layout.WallIds = { 1 };
+  std::vector<fc::VesselEnd> caps;
+  const vtkSmartPointer<vtkPolyData> open = fc::RemoveCapFaces(fctest::WithModelFaces(stenosis, layout), {}, caps, "stenosis");
+  const vtkSmartPointer<vtkPolyData> openHoled = fctest::WithWallHoles(fc::PrepareSurface(open, "open stenosis"), stenosis, 2, 0.4, 3);
+  FC_CHECK(fc::FindOpenRims(openHoled).size() == 4);
+  const fc::VesselInput rims = fc::ResolveEndpoints(openHoled, {}, "open stenosis with holes");
+  FC_CHECK(rims.Endpoints.size() == 2 && HasNote(rims, "closed 2 small holes in the vessel wall"));
+  FC_CHECK(fc::FindOpenRims(rims.Surface).size() == 2);
+  FC_CHECK(Check({ "open surface with holes in the wall", &stenosis, {}, 0.01, false }, rims, Run(rims, false)));
+  return EXIT_SUCCESS;
+}
+
 fc::VesselInput FromLabels(vtkImageData* labels, const fc::Phantom& phantom, const char* what)
 {
   return fc::LabelmapVesselInput(fc::LabelmapFromImageData(labels, what), GivenEndpoints(phantom), what);
@@ -288,6 +316,7 @@ int main(int argc, char* argv[])
     run("modelfaces-walls", ModelFacesWalls);
     run("modelfaces-walls-given", ModelFacesWallsGiven);
     run("surface-strays", SurfaceStrays);
+    run("wall-holes", WallHoles);
     run("labelmap-specks", LabelmapSpecks);
     run("labelmap-diagonal", LabelmapDiagonal);
     run("labelmap-bridges", LabelmapBridges);

@@ -90,7 +90,12 @@ fc_bad_input_case(SelfIntersectingUnchecked INPUT self-intersecting.stl EXPECT "
   ARGS ${tubeEndpoints} --no-intersection-check)
 fc_bad_input_case(NonManifold INPUT non-manifold.stl EXPECT "manifold" ARGS ${tubeEndpoints})
 fc_bad_input_case(TwoComponents INPUT two-components.stl EXPECT "component" ARGS ${tubeEndpoints})
-fc_bad_input_case(HoleInWall INPUT hole-in-wall.stl EXPECT "[a-z]" ARGS ${tubeEndpoints})
+fc_bad_input_case(HoleInWall INPUT hole-in-wall.stl EXPECT "open at a rim" ARGS ${tubeEndpoints})
+# A few triangles missing from the wall are no bad input: closed, with a note.
+add_test(NAME BadInput.SmallHoleInWallClosed COMMAND flowcenterline extract ${corpus}/small-hole-in-wall.stl
+  ${tubeEndpoints} -o ${scratch}/SmallHoleInWallClosed/out)
+set_tests_properties(BadInput.SmallHoleInWallClosed PROPERTIES FIXTURES_REQUIRED BadInputCorpus TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "note: closed 1 small hole in the vessel wall" FAIL_REGULAR_EXPRESSION "flowcenterline: ")
 
 # Endpoints that do not fit the vessel.
 fc_bad_input_case(InletOutside INPUT tube.stl NAMES "inlet" EXPECT "[a-z]" ARGS --inlet 500,500,500 --outlet 0,0,20)
