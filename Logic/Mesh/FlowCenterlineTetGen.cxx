@@ -32,8 +32,10 @@ int main(int argc, char** argv)
   {
     tetgenio in, out;
     const std::string switches = fc::ReadTetGenInput(argv[1], in);
+    // Tests: "1" crashes every run, "keep" only a run that must keep the
+    // surface as it is (-Y), as TetGen 1.5 does on some decimated surfaces.
     const char* crash = std::getenv("FLOWCENTERLINE_TETGEN_TEST_CRASH");
-    if (crash && std::strcmp(crash, "1") == 0)
+    if (crash && (std::strcmp(crash, "1") == 0 || (std::strcmp(crash, "keep") == 0 && switches.find('Y') != std::string::npos)))
     {
       std::raise(SIGSEGV);
       std::abort(); // should SIGSEGV be caught or ignored

@@ -207,9 +207,14 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       // CellsAcrossDiameter cost 1.9 times the tetrahedra (736k instead of
       // 390k on a decimated 12-outlet tree), with every accuracy test within
       // its bound either way.
-      in.pointmtrlist[v] =
-        MetricPerEdgeLength * (keepSurface ? sizes.AxisEdgeLength[v] : minimumFactor * wallSize[v]);
     }
+    auto setMetric = [&](bool kept) {
+      for (vtkIdType v = 0; v < numberOfPoints; ++v)
+      {
+        in.pointmtrlist[v] = MetricPerEdgeLength * (kept ? sizes.AxisEdgeLength[v] : minimumFactor * wallSize[v]);
+      }
+    };
+    setMetric(keepSurface);
     in.numberoffacets = static_cast<int>(numberOfCells);
     in.facetlist = new tetgenio::facet[numberOfCells];
     in.facetmarkerlist = new int[numberOfCells];
@@ -259,14 +264,45 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       progress.Check();
     }
 
-    std::ostringstream switches;
-    switches << "pzQm" << (keepSurface ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
-    if (parameters.MinDihedralAngle > 0)
+    auto switchesFor = [&](bool kept) {
+      std::ostringstream switches;
+      switches << "pzQm" << (kept ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
+      if (parameters.MinDihedralAngle > 0)
+      {
+        switches << "/" << parameters.MinDihedralAngle;
+      }
+      return switches.str();
+    };
+    progress.Report("Meshing lumen", 0.1, "TetGen -" + switchesFor(keepSurface));
+    try
     {
-      switches << "/" << parameters.MinDihedralAngle;
+      RunTetGen(switchesFor(keepSurface), in, out, HelperProcess(parameters), progress);
     }
-    progress.Report("Meshing lumen", 0.1, "TetGen -" + switches.str());
-    RunTetGen(switches.str(), in, out, HelperProcess(parameters), progress);
+    catch (const TetGenFailed& failure)
+    {
+      // TetGen 1.5 gives up on, or crashes on, some surfaces it must keep
+      // triangle by triangle (-Y): near-degenerate triangles that a
+      // decimation left (a 1.1M-triangle subdivided coronary coarsened to 25k
+      // crashed it). Free to split the wall, it meshes most of them; only
+      // when that fails too is the run an error, the first failure's.
+      if (!keepSurface)
+      {
+        throw;
+      }
+      progress.Report("Meshing lumen", 0.1, "TetGen could not keep the surface as it is; meshing again with the wall refined (-" +
+        switchesFor(false) + ")");
+      setMetric(false);
+      out.deinitialize(); // whatever a failed run left
+      out.initialize();
+      try
+      {
+        RunTetGen(switchesFor(false), in, out, HelperProcess(parameters), progress);
+      }
+      catch (const TetGenFailed&)
+      {
+        throw failure;
+      }
+    }
     progress.Check();
 
     CopyTetrahedra(out, mesh);

@@ -6,6 +6,7 @@
 #include "SurfaceCheck.h"
 
 #include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
 #include <vtkGenericCell.h>
 #include <vtkQuadricDecimation.h>
 #include <vtkNew.h>
@@ -44,12 +45,40 @@ double NeededWallTriangles(vtkPolyData* surface, const std::vector<int>& boundar
   return needed;
 }
 
+// A triangle whose area is nothing beside its longest edge squared: TetGen
+// 1.5 crashes on it when it must keep the surface.
+bool HasDegenerateTriangle(vtkPolyData* surface)
+{
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    if (npts != 3)
+    {
+      return true;
+    }
+    Eigen::Vector3d p[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      surface->GetPoint(pts[i], p[i].data());
+    }
+    const double longest = std::max({ (p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm() });
+    if (!((p[1] - p[0]).cross(p[2] - p[0]).norm() > 1e-6 * longest))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The topology of `original` (closed, or open with as many rims),
 // manifold, one consistently oriented piece, not crossing itself.
 bool KeepsTopology(vtkPolyData* surface, const SurfaceDefects& original, size_t originalRims)
 {
   const SurfaceDefects defects = AnalyseSurface(surface);
-  if (defects.NumberOfTriangles == 0 || defects.NumberOfNonManifoldEdges > 0 || defects.NumberOfComponents != 1 ||
+  if (defects.NumberOfTriangles == 0 || surface->GetNumberOfLines() > 0 || surface->GetNumberOfVerts() > 0 ||
+    HasDegenerateTriangle(surface) || defects.NumberOfNonManifoldEdges > 0 || defects.NumberOfComponents != 1 ||
     defects.NumberOfInconsistentEdges > 0 || (defects.NumberOfBoundaryEdges == 0) != (original.NumberOfBoundaryEdges == 0) ||
     FindOpenRims(surface).size() != originalRims)
   {
@@ -160,6 +189,12 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
   vtkNew<vtkQuadricDecimation> decimate;
   decimate->SetInputData(surface);
   decimate->VolumePreservationOn();
+  vtkNew<vtkCleanPolyData> merge;
+  merge->ToleranceIsAbsoluteOn();
+  merge->SetAbsoluteTolerance(1e-3 * thinnest);
+  merge->ConvertPolysToLinesOff(); // a collapsed triangle goes, it does not become a line
+  merge->ConvertLinesToPointsOff();
+  merge->ConvertStripsToPolysOff();
   for (double margin : margins)
   {
     const double kept = margin * needed / wallTriangles; // of every part of the surface alike
@@ -169,7 +204,12 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
     }
     decimate->SetTargetReduction(1.0 - kept);
     decimate->Update();
-    vtkPolyData* coarse = decimate->GetOutput();
+    // The decimation can leave a point within float precision of another
+    // (edges of 2e-7 mm on a subdivided coronary), a triangle of no area that
+    // crashes TetGen: such points are merged and their triangles dropped.
+    merge->SetInputConnection(decimate->GetOutputPort());
+    merge->Update();
+    vtkPolyData* coarse = merge->GetOutput();
     if (KeepsTopology(coarse, original, rims) && Within(coarse, inputLocator, tolerance) &&
       Within(surface, Locator(coarse), tolerance, &skip))
     {

@@ -27,7 +27,7 @@ const char* const OutOfMemoryMessage =
   {
     throw ComputeError(OutOfMemoryMessage);
   }
-  throw ComputeError("Tetrahedral meshing failed (TetGen error " + std::to_string(code) + "): " +
+  throw TetGenFailed("Tetrahedral meshing failed (TetGen error " + std::to_string(code) + "): " +
     TetGenErrorMeaning(code) + ". Check the surface for self-intersections and very small triangles.");
 }
 
@@ -280,7 +280,7 @@ void RunInHelper(const std::string& switches, tetgenio& in, tetgenio& out, const
           std::to_string(exitValue) + (said.empty() ? std::string() : ": " + said));
       }
       // A crash caught by a handler in the helper (a sanitizer's exits 1).
-      throw ComputeError(DiagnoseCrash(in, "exit status " + std::to_string(exitValue), progress));
+      throw TetGenFailed(DiagnoseCrash(in, "exit status " + std::to_string(exitValue), progress));
     }
     case vtksysProcess_State_Exception:
     {
@@ -300,7 +300,7 @@ void RunInHelper(const std::string& switches, tetgenio& in, tetgenio& out, const
         throw ComputeError("Tetrahedral meshing failed: TetGen was killed (" + how +
           "), most likely by the system for want of memory (the mesh is too fine; lower CellsAcrossDiameter)");
       }
-      throw ComputeError(DiagnoseCrash(in, how, progress));
+      throw TetGenFailed(DiagnoseCrash(in, how, progress));
     }
     case vtksysProcess_State_Expired:
     {

@@ -11,7 +11,7 @@ if(TARGET FlowCenterlineBoundaries AND TARGET FlowCenterlineSurface)
 endif()
 if(TARGET FlowCenterlinePipeline)
   flowcenterline_add_test(TestSurfaceCoarsening SOURCES TestSurfaceCoarsening.cxx
-    LIBRARIES FlowCenterlinePipeline FlowCenterlineMesh FlowCenterlinePhantoms FlowCenterlineSurface)
+    LIBRARIES FlowCenterlinePipeline FlowCenterlineMesh FlowCenterlinePhantoms FlowCenterlineSurface VTK::FiltersModeling)
 endif()
 # TetGen through the flowcenterline-tetgen helper: exchange files, same mesh,
 # crashes and self-intersecting surfaces as errors.

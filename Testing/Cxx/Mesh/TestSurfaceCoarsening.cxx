@@ -5,6 +5,7 @@
 // wall; open ends keep their rims; a surface already at the mesh size is
 // left as it is; and the pipeline meshes the fine Y coarsened, its
 // centerline within 5 % of the radius of the true one away from the junction.
+#include "BoundaryCutter.h"
 #include "BranchingPhantoms.h"
 #include "FlowCenterlinePipeline.h"
 #include "SurfaceCheck.h"
@@ -14,8 +15,12 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkLinearSubdivisionFilter.h>
 #include <vtkNew.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -63,6 +68,25 @@ double MeanCenterlineError(const fc::PipelineResult& result, const fc::Phantom& 
   return count > 0 ? sum / count : HUGE_VAL;
 }
 
+// The smallest twice the triangle area over its longest edge squared, and the
+// shortest edge.
+void WorstTriangle(vtkPolyData* surface, double& flatness, double& shortest)
+{
+  flatness = shortest = HUGE_VAL;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    Eigen::Vector3d p[3];
+    for (int i = 0; i < 3; ++i) surface->GetPoint(pts[i], p[i].data());
+    const double edges[3] = { (p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm() };
+    const double longest = std::max({ edges[0], edges[1], edges[2] });
+    flatness = std::min(flatness, (p[1] - p[0]).cross(p[2] - p[0]).norm() / (longest * longest));
+    shortest = std::min({ shortest, edges[0], edges[1], edges[2] });
+  }
+}
+
 } // namespace
 
 int main()
@@ -100,6 +124,26 @@ int main()
     (long long)coarseOpen->GetNumberOfPolys(), fc::FindOpenRims(coarseOpen).size());
   FC_CHECK(coarseOpen->GetNumberOfPolys() < open->GetNumberOfPolys() / 3);
   FC_CHECK(fc::FindOpenRims(coarseOpen).size() == 3);
+
+  // A subdivided model (16 coplanar triangles for each of the original's):
+  // the decimation left points within float precision of each other on such
+  // a coronary (a triangle of no area, on which TetGen crashed); they are
+  // merged. Every triangle keeps some area and no edge is shorter than a
+  // thousandth of the thinnest radius.
+  const fc::Phantom plainY = fc::MakeYBifurcation(1.0, daughterRadius, M_PI / 3, 6.0, 6.0, 48);
+  vtkNew<vtkLinearSubdivisionFilter> subdivide;
+  subdivide->SetInputData(plainY.ClosedSurface);
+  subdivide->SetNumberOfSubdivisions(1);
+  subdivide->Update();
+  const fc::CappedSurface subdividedCapped = fc::CutAndCapBoundaries(subdivide->GetOutput(), plainY.Endpoints);
+  const vtkSmartPointer<vtkPolyData> coarseSubdivided = fc::CoarsenFineSurface(subdivide->GetOutput(), subdividedCapped, mesh);
+  FC_CHECK(coarseSubdivided);
+  double flatness, shortest;
+  WorstTriangle(coarseSubdivided, flatness, shortest);
+  std::printf("subdivided Y: %lld triangles -> %lld; worst 2 x triangle area / longest edge^2 %.3g, shortest edge %.3g mm\n",
+    (long long)subdivide->GetOutput()->GetNumberOfPolys(), (long long)coarseSubdivided->GetNumberOfPolys(), flatness, shortest);
+  FC_CHECK(flatness > 1e-6);
+  FC_CHECK(shortest > 1e-3 * daughterRadius);
 
   // At about the mesh size already: left alone.
   const fc::Phantom plain = fc::MakeYBifurcation(1.0, daughterRadius, M_PI / 3, 6.0, 6.0, 24);

@@ -22,6 +22,8 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -288,6 +290,28 @@ int CheckFailures(const std::string& helper, const std::string& temporary)
   // The clean tube has no self-intersection to blame.
   FC_CHECK(fctest::Contains(crashed, "no self-intersection was found"));
   FC_CHECK(IsEmptyFolder(temporary));
+
+  // TetGen crashes only when it must keep the surface (-Y): meshed again
+  // with the wall refined, the same lumen, and a progress line says so.
+  {
+    std::vector<std::string> details;
+    const fc::Progress progress([&](const std::string&, double, const std::string& detail) { details.push_back(detail); });
+    vtksys::SystemTools::PutEnv("FLOWCENTERLINE_TETGEN_TEST_CRASH=keep");
+    const fc::TetMesh retried = fc::MeshLumen(tube.Capped, parameters, progress);
+    vtksys::SystemTools::UnPutEnv("FLOWCENTERLINE_TETGEN_TEST_CRASH");
+    const fc::TetMesh kept = fc::MeshLumen(tube.Capped, parameters);
+    bool said = false, kepts = false;
+    for (const std::string& detail : details)
+    {
+      said = said || fctest::Contains(detail, "meshing again with the wall refined");
+      kepts = kepts || fctest::Contains(detail, "TetGen -pzQmY");
+    }
+    std::printf("kept surface crashed: meshed again, %d tetrahedra, volume %.4f (kept: %d, %.4f)\n",
+      retried.NumberOfTetrahedra(), retried.Volume(), kept.NumberOfTetrahedra(), kept.Volume());
+    FC_CHECK(kepts && said);
+    FC_CHECK(retried.NumberOfTetrahedra() > 0 && std::fabs(retried.Volume() - kept.Volume()) < 0.01 * kept.Volume());
+    FC_CHECK(IsEmptyFolder(temporary));
+  }
 
   // Self-intersecting surfaces meshed without the check: TetGen's error or
   // its crash, either way an error naming the self-intersection.
