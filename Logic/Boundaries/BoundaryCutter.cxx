@@ -7,6 +7,7 @@
 #include "RimTrim.h"
 #include "SurfaceCheck.h"
 #include "TriangleMesh.h"
+#include "VesselTip.h"
 
 #include "Errors.h"
 
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 namespace fc {
@@ -561,7 +563,11 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
 
     // A closed end: cut it.
     const NearestSurfacePoint nearest = FindNearestSurfacePoint(mesh, endpoints[k]);
-    if (nearest.Distance > 0.05 * diagonal)
+    // Far outside the surface is a mistake; inside the lumen (as placed in a
+    // slice view) a point may be a whole radius from the wall, which the
+    // radius checks below bound.
+    const bool inside = (endpoints[k] - nearest.Point).dot(mesh.TriangleNormal(nearest.Triangle)) < 0;
+    if (!inside && nearest.Distance > 0.05 * diagonal)
     {
       throw InputError(who + " is " + Millimetres(nearest.Distance) + " from the surface (nearest surface point " +
         FormatPoint(nearest.Point.data()) + "): it must lie on or near the end of a vessel");
@@ -577,10 +583,36 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
     // An end that is already flat (marching cubes, a cropped segmentation) is
     // the cap: its face is re-triangulated, nothing of the vessel is cut away.
     const double localEdge = LocalEdgeLength(mesh, nearest.Point, 4 * meanEdge, meanEdge);
-    const FlatEnd flat = FindFlatEnd(mesh, pointTriangles, nearest.Point, 3 * localEdge);
+    FlatEnd flat = FindFlatEnd(mesh, pointTriangles, nearest.Point, 3 * localEdge);
+    EndCutter cutter(mesh, pointTriangles, meanEdge, progress);
+    PlaneCutTrial cut;
+    if (!flat.Found)
+    {
+      cut = cutter.Find(nearest.Point, nearest.Triangle);
+    }
+    // A point inside the lumen a little before the end, or on the side of
+    // the wall there, is nearest to the side wall: the end it means lies
+    // along the vessel's axis (VesselTip.h).
+    if (!flat.Found && !cut.Valid)
+    {
+      if (const std::optional<VesselTip> tip = FindVesselTipNear(mesh, nearest.Point, LocalNormal(mesh, nearest.Point, 2 * localEdge)))
+      {
+        flat = FindFlatEnd(mesh, pointTriangles, tip->Point, 3 * LocalEdgeLength(mesh, tip->Point, 4 * meanEdge, meanEdge));
+        if (!flat.Found)
+        {
+          EndCutter atTip(mesh, pointTriangles, meanEdge, progress);
+          const PlaneCutTrial tipCut = atTip.Find(tip->Point, tip->Triangle);
+          if (tipCut.Valid)
+          {
+            cut = tipCut;
+            cutter.Radius = atTip.Radius;
+          }
+        }
+      }
+    }
     if (flat.Found)
     {
-      if (nearest.Distance > std::max(flat.Radius, 2 * meanEdge))
+      if (nearest.Distance > std::max(1.5 * flat.Radius, 2 * meanEdge))
       {
         throw InputError(who + " is " + Millimetres(nearest.Distance) + " from the surface, more than the radius of the "
           "flat vessel end there (" + Millimetres(flat.Radius) + "): it must lie on or near the end of a vessel");
@@ -604,8 +636,6 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
       AddCap(mesh, flat.Rim, label, who, &capCenter[k], &capRadius[k]);
       continue;
     }
-    EndCutter cutter(mesh, pointTriangles, meanEdge, progress);
-    const PlaneCutTrial cut = cutter.Find(nearest.Point, nearest.Triangle);
     if (!cut.Valid)
     {
       const int reached = cutter.ReachedLabel;
@@ -616,9 +646,11 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
           " seem to be on the same vessel end (cutting one reaches the cap of the other): give one point per vessel end");
       }
       throw InputError(who + ": the vessel end there could not be cut cleanly (" + cutter.LastProblem +
-        "); place the point on the tip of a vessel end");
+        "); place the point on the tip of a vessel end, or inside the vessel within about three radii of its end");
     }
-    if (nearest.Distance > std::max(cutter.Radius, 2 * meanEdge))
+    // A point on the axis inside the lumen is a radius from the wall; the
+    // radius estimate of a rough end may be a little short of it.
+    if (nearest.Distance > std::max(1.5 * cutter.Radius, 2 * meanEdge))
     {
       throw InputError(who + " is " + Millimetres(nearest.Distance) + " from the surface, more than the vessel radius (" +
         Millimetres(cutter.Radius) + ") there: it must lie on or near the end of a vessel");

@@ -15,7 +15,8 @@
 namespace fc {
 
 // endpoints: the inlet first, then the outlets, each on or near its vessel
-// end. Returns the surface with "BoundaryId" (0 wall, 1 inlet, 2.. outlets)
+// end, or inside the lumen a little before it (within 3.5 radii of the tip,
+// VesselTip.h). Returns the surface with "BoundaryId" (0 wall, 1 inlet, 2.. outlets)
 // and one Boundary per endpoint in the same order. Throws fc::InputError
 // naming the endpoint (role and coordinates) when a point is not near the
 // surface, two points share one end, an end cannot be cut cleanly, fewer than

@@ -9,6 +9,7 @@ add_library(FlowCenterlineBoundaries STATIC
   TriangleMesh.cxx
   VesselEnds.cxx
   VesselInput.cxx
+  VesselTip.cxx
   WallHoles.cxx
 )
 target_include_directories(FlowCenterlineBoundaries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -25,6 +25,8 @@ flowcenterline_add_test(AortaOpenEndsAccuracyTest SOURCES AortaOpenEndsAccuracyT
   LIBRARIES FlowCenterlinePipeline VTK::IOXML)
 
 # Issue 13: flat marching-cubes ends used as caps, warped open rims trimmed.
+# Endpoints inside the lumen a little before an end, or on the side wall there.
+flowcenterline_add_test(EndpointsInsideLumenTest SOURCES EndpointsInsideLumenTest.cxx LIBRARIES ${libraries} FlowCenterlinePhantoms)
 # Holes in the side of the wall are closed; vessel ends, however ragged, are not.
 flowcenterline_add_test(WallHolesTest SOURCES WallHolesTest.cxx LIBRARIES ${libraries} FlowCenterlinePhantoms)
 flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
