@@ -45,6 +45,7 @@ int BoundaryIdOf(size_t k)
 struct Rim {
   std::vector<int> Points; // in wall direction
   Eigen::Vector3d Centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d Normal = Eigen::Vector3d::Zero(); // of the rim polygon's area vector
   double Radius = 0; // sqrt(area / pi) of the rim polygon
 };
 
@@ -73,6 +74,7 @@ Rim DescribeRim(const TriangleMesh& mesh, const std::vector<vtkIdType>& ids)
   }
   rim.Centroid = totalArea > 0 ? Eigen::Vector3d(weighted / totalArea) : mean;
   rim.Radius = std::sqrt(areaVector.norm() / M_PI);
+  rim.Normal = areaVector.norm() > 0 ? Eigen::Vector3d(areaVector.normalized()) : Eigen::Vector3d::Zero();
   return rim;
 }
 
@@ -516,7 +518,12 @@ CappedSurface CutAndCapBoundaries(vtkPolyData* surface, const std::vector<Eigen:
     {
       const double toCentroid = (endpoints[k] - rims[r].Centroid).norm();
       const double toRim = DistanceToPolyline(mesh, rims[r].Points, endpoints[k]);
-      if (toCentroid <= 1.5 * rims[r].Radius || toRim <= 0.5 * rims[r].Radius)
+      // Or on the rim's axis within 3.5 radii of it: inside the lumen a
+      // little before the open end, as placed in a slice view.
+      const double axial = std::fabs((endpoints[k] - rims[r].Centroid).dot(rims[r].Normal));
+      const double lateral = std::sqrt(std::max(0.0, toCentroid * toCentroid - axial * axial));
+      if (toCentroid <= 1.5 * rims[r].Radius || toRim <= 0.5 * rims[r].Radius ||
+        (axial <= 3.5 * rims[r].Radius && lateral <= 0.75 * rims[r].Radius))
       {
         const double score = toCentroid / rims[r].Radius;
         if (score < bestScore)

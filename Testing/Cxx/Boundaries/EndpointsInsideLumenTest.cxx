@@ -1,14 +1,18 @@
 // Endpoints as a clinician places them in a slice view: inside the lumen a
-// little before a rounded or a flat vessel end, or on the side of the wall
-// there, where the nearest surface point is on the side wall, not on the
-// end. Each end is still cut across the vessel near its tip; a point in the
+// little before a rounded, a flat or an open vessel end, or on the side of
+// the wall there, where the nearest surface point is on the side wall, not
+// on the end. Each end is still cut across the vessel near its tip; a point in the
 // middle of a long vessel is still refused.
+#include "Boundary.h"
 #include "BoundaryCutter.h"
 #include "Errors.h"
 #include "SurfaceReader.h"
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -99,6 +103,27 @@ int main()
     const fc::Phantom tube = fc::MakeStraightTube(1.0, 12.0);
     const fc::CappedSurface flat = fc::CutAndCapBoundaries(tube.ClosedSurface, { { 0, 0, 1.2 }, { 0, 0, 10.8 } });
     FC_CHECK(CheckCaps("flat ends, points inside", flat, { 0.0, 12.0 }, 0.05) == EXIT_SUCCESS);
+
+    // Open ends (the same tube without its caps): points on the axis 2.5
+    // radii inside each rim claim it.
+    vtkNew<vtkCellArray> wall;
+    vtkDataArray* tags = tube.Capped.Surface->GetCellData()->GetArray(fc::BoundaryIdArrayName);
+    for (vtkIdType c = 0; c < tube.Capped.Surface->GetNumberOfCells(); ++c)
+    {
+      if (static_cast<int>(tags->GetTuple1(c)) == fc::WallId)
+      {
+        vtkIdType npts;
+        const vtkIdType* pts;
+        tube.Capped.Surface->GetCellPoints(c, npts, pts);
+        wall->InsertNextCell(npts, pts);
+      }
+    }
+    vtkNew<vtkPolyData> openTube;
+    openTube->SetPoints(tube.Capped.Surface->GetPoints());
+    openTube->SetPolys(wall);
+    const fc::CappedSurface open =
+      fc::CutAndCapBoundaries(fc::PrepareSurface(openTube, "open tube"), { { 0, 0, 2.5 }, { 0, 0, 9.5 } });
+    FC_CHECK(CheckCaps("open ends, points inside", open, { 0.0, 12.0 }, 0.05) == EXIT_SUCCESS);
 
     // In the middle of the vessel, far from either end: refused, naming the point.
     const std::string middle = fctest::ErrorMessage<fc::InputError>(
