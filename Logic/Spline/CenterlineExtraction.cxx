@@ -194,7 +194,32 @@ CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& lumen, const
     const std::vector<double> levels = ArcLengthPressureLevels(tree, parameters.ArcLengthStepFactor, pmin, pmax);
     if (levels.size() >= 2)
     {
-      tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress, details.Isobars);
+      // The measuring pass reached every outlet. Should the arc-length levels
+      // leave a gap wider than R' somewhere (a coarse mesh in a wide trunk
+      // left an outlet 7 mm past the last linked center), the first pass's
+      // levels join them; failing that, they alone give the tree.
+      const std::vector<double> measuringLevels = details.Isobars.Levels;
+      try
+      {
+        tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress, details.Isobars);
+      }
+      catch (const ComputeError&)
+      {
+        std::vector<double> merged;
+        std::merge(levels.begin(), levels.end(), measuringLevels.begin(), measuringLevels.end(), std::back_inserter(merged));
+        merged.erase(std::unique(merged.begin(), merged.end(),
+          [gap = 1e-9 * (pmax - pmin)](double a, double b) { return b <= a + gap; }), merged.end());
+        progress.Report("Extracting isobars", 0.7, "arc-length levels left an outlet unreached; adding the first pass's levels");
+        try
+        {
+          tree = TreeForLevels(mesh, pressure, merged, highest, mean, parameters, progress, details.Isobars);
+        }
+        catch (const ComputeError&)
+        {
+          progress.Report("Extracting isobars", 0.8, "the first pass's levels only");
+          tree = TreeForLevels(mesh, pressure, measuringLevels, highest, mean, parameters, progress, details.Isobars);
+        }
+      }
     }
   }
   progress.Report("Fitting splines", 0.9);

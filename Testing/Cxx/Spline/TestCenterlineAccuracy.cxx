@@ -7,6 +7,8 @@
 #include "Isobars/SyntheticVesselMesh.h"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -97,6 +99,22 @@ int TestCenterlineAccuracy()
   FC_CHECK(noisy.Branches == 1);
   FC_CHECK(noisy.Mean < 0.05 * torus.Radius);
   FC_CHECK(noisy.Max < 0.2 * torus.Radius);
+
+  // Arc-length levels that leave gaps wider than R' (one level every 10
+  // radii): the first pass's levels join them, the outlet is reached, and a
+  // progress line says so.
+  fc::CenterlineParameters sparse;
+  sparse.ArcLengthStepFactor = 10;
+  std::vector<std::string> details;
+  const fc::Progress progress([&](const std::string&, double, const std::string& detail) { details.push_back(detail); });
+  const fc::CenterlineResult joined = fc::ExtractCenterline(tube.Mesh, tube.Pressure, sparse, progress);
+  bool said = false;
+  for (const std::string& detail : details) said = said || fctest::Contains(detail, "adding the first pass's levels");
+  int joinedPaths = 0;
+  for (const fc::CenterlineBranch& branch : joined.Branches) joinedPaths += branch.EndBoundaryId >= fc::FirstOutletId ? 1 : 0;
+  std::printf("arc-length levels 10 R apart: %zu branch(es), %d reaching the outlet, fallback said: %d\n",
+    joined.Branches.size(), joinedPaths, said ? 1 : 0);
+  FC_CHECK(said && joinedPaths == 1);
   return EXIT_SUCCESS;
 }
 
