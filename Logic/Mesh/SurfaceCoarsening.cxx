@@ -45,8 +45,10 @@ double NeededWallTriangles(vtkPolyData* surface, const std::vector<int>& boundar
   return needed;
 }
 
-// A triangle whose area is nothing beside its longest edge squared: TetGen
-// 1.5 crashes on it when it must keep the surface.
+// A triangle collapsed to a line within rounding (twice its area below
+// 1e-10 of its longest edge squared): TetGen 1.5 crashes on it when it must
+// keep the surface. Long needles are not collapsed: on straight walls the
+// decimation leaves some of aspect 5e6 (a 50 mm edge), as it did before.
 bool HasDegenerateTriangle(vtkPolyData* surface)
 {
   vtkIdType npts;
@@ -64,7 +66,7 @@ bool HasDegenerateTriangle(vtkPolyData* surface)
       surface->GetPoint(pts[i], p[i].data());
     }
     const double longest = std::max({ (p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm() });
-    if (!((p[1] - p[0]).cross(p[2] - p[0]).norm() > 1e-6 * longest))
+    if (!((p[1] - p[0]).cross(p[2] - p[0]).norm() > 1e-10 * longest))
     {
       return true;
     }

@@ -3,6 +3,7 @@
 #include "BranchingPhantoms.h"
 #include "CappedSurface.h"
 #include "Errors.h"
+#include "MarchingCubesPhantoms.h"
 #include "NamedPhantoms.h"
 #include "SurfaceReader.h"
 #include "SweptTube.h"
@@ -151,6 +152,26 @@ fc::Phantom MakeTwelveOutletTree()
   return fc::MakeBranchingPhantom("tree of 12 outlets", segments, 0.45, 32);
 }
 
+// A segmentation exported as it is (a Slicer segment saved as a model): a
+// trunk of R 5 mm, 55 mm long, with three short side branches of R 2.5, 2
+// and 1.5 mm, sampled on a 0.25 mm grid (flying edges), its ends cut flat
+// where the image box cuts them: a surface far finer than the mesh needs.
+fc::MarchingCubesPhantom MakeSegmentedArch()
+{
+  std::vector<fc::BranchSegment> segments;
+  for (int i = 0; i < 5; ++i)
+  {
+    segments.push_back({ Eigen::Vector3d(0, 0, 11.0 * i), Eigen::Vector3d(0, 0, 11.0 * (i + 1)), 5.0 });
+  }
+  segments.push_back({ Eigen::Vector3d(0, 0, 15), Eigen::Vector3d(9, 0, 15), 2.5 });
+  segments.push_back({ Eigen::Vector3d(0, 0, 30), Eigen::Vector3d(0, 8, 30), 2.0 });
+  segments.push_back({ Eigen::Vector3d(0, 0, 45), Eigen::Vector3d(-7.5, 0, 45), 1.5 });
+  const fc::Phantom source = fc::MakeBranchingPhantom("segmented arch", segments, 1.0, 32);
+  fc::MarchingCubesOptions options;
+  options.Spacing = 0.25;
+  return fc::MakeMarchingCubesPhantom(source, options);
+}
+
 // Quadric decimation, volume preserving: keeps a closed surface manifold
 // (DecimatePro left an edge of three triangles on the tree).
 vtkSmartPointer<vtkPolyData> DecimatedClosed(vtkPolyData* surface, vtkIdType targetTriangles)
@@ -188,7 +209,7 @@ vtkSmartPointer<vtkPolyData> Decimated(vtkPolyData* surface, vtkIdType targetTri
 
 std::vector<std::string> BenchmarkShapeNames()
 {
-  return { "vmtk-aorta", "helix-tube-300mm", "s-tube-200mm", "long-aorta", "tree-12", "y", "stenosis" };
+  return { "vmtk-aorta", "helix-tube-300mm", "s-tube-200mm", "long-aorta", "tree-12", "segmented-arch", "y", "stenosis" };
 }
 
 BenchmarkShape MakeBenchmarkShape(const std::string& name, const std::string& aortaPath)
@@ -230,6 +251,13 @@ BenchmarkShape MakeBenchmarkShape(const std::string& name, const std::string& ao
     shape.Description = "trunk R 3 mm with 11 side branches R 1.5 mm, capped, decimated";
     shape.Surface = DecimatedClosed(phantom.ClosedSurface, 20000);
     shape.Endpoints = phantom.Endpoints;
+  }
+  else if (name == "segmented-arch")
+  {
+    const fc::MarchingCubesPhantom phantom = MakeSegmentedArch();
+    shape.Description = "segmentation at 0.25 mm: trunk R 5 mm with 3 short side branches, flat ends";
+    shape.Surface = phantom.Vessel.ClosedSurface;
+    shape.Endpoints = phantom.Vessel.Endpoints;
   }
   else
   {

@@ -514,7 +514,7 @@ int main(int argc, char** argv)
                   "here; --extract-options \"...\" for more options) against PROGRAM on the same surface files and\n"
                   "endpoints, alternating, --runs N times (default 3; a peer run over --peer-timeout S, default 300,\n"
                   "is not repeated), on --cases A,B,... (default vmtk-aorta,helix-tube-300mm,s-tube-200mm,\n"
-                  "long-aorta,tree-12,y,stenosis; any phantom name too): medians of wall time and peak memory, and\n"
+                  "long-aorta,tree-12,segmented-arch,y,stenosis; any phantom name too): medians of wall time and peak memory, and\n"
                   "the ratios ours / peer. --compare-tetgen-helper meshes each case again with TetGen in\n"
                   "flowcenterline-tetgen (stage \"TetGen helper\"), the tool's default, beside the in-process run.\n");
       return arg == "--help" || arg == "-h" ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -142,7 +142,7 @@ int main()
   WorstTriangle(coarseSubdivided, flatness, shortest);
   std::printf("subdivided Y: %lld triangles -> %lld; worst 2 x triangle area / longest edge^2 %.3g, shortest edge %.3g mm\n",
     (long long)subdivide->GetOutput()->GetNumberOfPolys(), (long long)coarseSubdivided->GetNumberOfPolys(), flatness, shortest);
-  FC_CHECK(flatness > 1e-6);
+  FC_CHECK(flatness > 1e-10);
   FC_CHECK(shortest > 1e-3 * daughterRadius);
 
   // At about the mesh size already: left alone.
