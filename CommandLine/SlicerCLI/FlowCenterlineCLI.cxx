@@ -54,6 +54,7 @@ std::string ModuleDescription()
     { "linkFactor", Number(defaults.Centerline.Tree.LinkRadiusFactor) },
     { "thinningAngle", Number(defaults.Centerline.Tree.ThinningAngleDegrees) },
     { "thinningDistance", Number(defaults.Centerline.Tree.ThinningDistanceFactor) },
+    { "minQuality", Number(defaults.Centerline.MinimumTetrahedronQuality) },
     { "cellsAcross", Number(defaults.Mesh.CellsAcrossDiameter) },
     { "viscosity", Number(defaults.Flow.Viscosity) },
     { "density", Number(defaults.Flow.Density) },
@@ -142,7 +143,7 @@ int Run(int argc, char** argv)
     {
       flags.push_back(argument);
       const bool takesValue = argument != "--auto-endpoints" && argument != "--no-intersection-check" &&
-        argument != "--navier-stokes";
+        argument != "--navier-stokes" && argument != "--retetrahedralize";
       if (takesValue && i + 1 < argc)
       {
         flags.push_back(argv[++i]);

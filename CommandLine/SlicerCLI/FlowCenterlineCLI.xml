@@ -103,6 +103,25 @@
         <step>0.05</step>
       </constraints>
     </double>
+    <boolean>
+      <name>retetrahedralize</name>
+      <longflag>--retetrahedralize</longflag>
+      <label>Re-tetrahedralize the pressure samples</label>
+      <description><![CDATA[The paper's variant: cut the isobars from a Delaunay tetrahedralization of the pressure samples, slivers removed, instead of the lumen mesh.]]></description>
+      <default>false</default>
+    </boolean>
+    <double>
+      <name>minQuality</name>
+      <longflag>--min_quality</longflag>
+      <label>Minimum tetrahedron quality q'</label>
+      <description><![CDATA[With re-tetrahedralization: tetrahedra of quality q = 12/sqrt(2) V / l_rms^3 at or below this are dropped.]]></description>
+      <default>@minQuality@</default>
+      <constraints>
+        <minimum>0</minimum>
+        <maximum>0.99</maximum>
+        <step>0.01</step>
+      </constraints>
+    </double>
     <double>
       <name>cellsAcross</name>
       <longflag>--cells_across</longflag>

@@ -157,6 +157,20 @@ if len(rows) != 4:  # header and the three branch segments of the Y
     fail("measurements: %d rows" % len(rows))
 print("centerline and a measurement table of %d branches" % (len(rows) - 1))
 
+# The paper's variant through its boolean flag and q': it runs, and it is
+# used (the centerline differs from the default one).
+paper_centerline = os.path.join(work, "paper-centerline.vtp")
+paper_table = os.path.join(work, "paper-measurements.csv")
+paper = dict(values, centerlineModel=paper_centerline, measurementsTable=paper_table, retetrahedralize=True, minQuality=0.2)
+run = subprocess.run(command_line(paper), capture_output=True, text=True, timeout=600)
+if run.returncode != 0:
+    print(run.stderr.strip())
+    fail("--retetrahedralize --min_quality 0.2: exit status %d" % run.returncode)
+with open(paper_centerline, "rb") as stream:
+    if stream.read() == text:
+        fail("--retetrahedralize --min_quality 0.2 gave the default centerline")
+print("the paper's variant (--retetrahedralize --min_quality 0.2) runs and differs from the default")
+
 # An endpoint nowhere near the vessel: exit status 2, a message naming it, no output.
 bad_endpoints = os.path.join(work, "far.fcsv")
 point_list(bad_endpoints, points + ["500,500,500"])
