@@ -189,6 +189,18 @@ int ModelFacesWallsGiven()
   return EXIT_SUCCESS;
 }
 
+// A two-cap phantom opened at both ends (its caps as ModelFaceID faces,
+// removed): the surface a modelling tool exports.
+vtkSmartPointer<vtkPolyData> OpenSurface(const fc::Phantom& phantom)
+{
+  fctest::ModelFaceLayout layout;
+  layout.CapIds = { 2, 3 };
+  layout.WallIds = { 1 };
+  std::vector<fc::VesselEnd> caps;
+  const vtkSmartPointer<vtkPolyData> open = fc::RemoveCapFaces(fctest::WithModelFaces(phantom, layout), {}, caps, "phantom");
+  return fc::PrepareSurface(open, "open phantom");
+}
+
 // Stray closed and open pieces beside a closed Y (points given) and beside
 // an open-ended stenosis (no points: its rims).
 int SurfaceStrays()
@@ -199,13 +211,8 @@ int SurfaceStrays()
   FC_CHECK(Check({ "surface with stray pieces", &y, Junction, 0.01, false }, input, Run(input, false)));
 
   const fc::Phantom stenosis = fc::MakeStenosisTube(1.0, 12.0, 0.7, 4.0, Resolution);
-  fctest::ModelFaceLayout layout;
-  layout.CapIds = { 2, 3 };
-  layout.WallIds = { 1 };
-  std::vector<fc::VesselEnd> caps;
-  const vtkSmartPointer<vtkPolyData> open = fc::RemoveCapFaces(fctest::WithModelFaces(stenosis, layout), {}, caps, "stenosis");
   fc::Phantom openStenosis = stenosis;
-  openStenosis.ClosedSurface = fc::PrepareSurface(open, "open stenosis");
+  openStenosis.ClosedSurface = OpenSurface(stenosis);
   const fc::VesselInput rims = fc::ResolveEndpoints(fctest::WithStrayPieces(openStenosis, 4, 5), {}, "open stenosis with strays");
   FC_CHECK(rims.Endpoints.size() == 2 && HasNote(rims, "kept the largest"));
   FC_CHECK(Check({ "open surface with stray pieces", &stenosis, {}, 0.01, false }, rims, Run(rims, false)));
@@ -226,12 +233,7 @@ int WallHoles()
   FC_CHECK(Check({ "closed surface with holes in the wall", &y, Junction, 0.01, false }, input, Run(input, false)));
 
   const fc::Phantom stenosis = fc::MakeStenosisTube(1.0, 12.0, 0.7, 4.0, Resolution);
-  fctest::ModelFaceLayout layout;
-  layout.CapIds = { 2, 3 };
-  layout.WallIds = { 1 };
-  std::vector<fc::VesselEnd> caps;
-  const vtkSmartPointer<vtkPolyData> open = fc::RemoveCapFaces(fctest::WithModelFaces(stenosis, layout), {}, caps, "stenosis");
-  const vtkSmartPointer<vtkPolyData> openHoled = fctest::WithWallHoles(fc::PrepareSurface(open, "open stenosis"), stenosis, 2, 0.4, 3);
+  const vtkSmartPointer<vtkPolyData> openHoled = fctest::WithWallHoles(OpenSurface(stenosis), stenosis, 2, 0.4, 3);
   FC_CHECK(fc::FindOpenRims(openHoled).size() == 4);
   const fc::VesselInput rims = fc::ResolveEndpoints(openHoled, {}, "open stenosis with holes");
   FC_CHECK(rims.Endpoints.size() == 2 && HasNote(rims, "closed 2 small holes in the vessel wall"));
