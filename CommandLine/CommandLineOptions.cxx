@@ -85,8 +85,10 @@ Enum ParseChoice(const std::string& option, const std::string& text, const std::
 const char* SharedOptionsHelp()
 {
   return R"(Endpoints (file coordinates, millimetres):
-  --inlet X,Y,Z            a point on or near the inlet end of the vessel
-  --outlet X,Y,Z           a point on or near an outlet end (repeat for each outlet)
+  --inlet X,Y,Z            a point on or near the inlet end of the vessel, or inside it within
+                           about three radii of that end
+  --outlet X,Y,Z           a point on or near an outlet end, or inside the vessel near it
+                           (repeat for each outlet)
   --endpoints FILE.mrk.json  a Slicer point list: unselected point = inlet, selected = outlets
                            (all selected: the first is the inlet); LPS or RAS as the file says
   --auto-endpoints         find the vessel ends of a closed surface or labelmap (widest = inlet
