@@ -199,15 +199,15 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     for (vtkIdType v = 0; v < numberOfPoints; ++v)
     {
       surface->GetPoint(v, in.pointlist + 3 * v);
-      // With a kept surface the wall triangles already fix the size there; the
-      // metric lets cells grow toward the axis. Otherwise the metric also
-      // drives the refinement of the wall itself, to the size a kept surface
-      // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
-      // interior from the wall, and refining a coarse wall to
-      // CellsAcrossDiameter cost 1.9 times the tetrahedra (736k instead of
-      // 390k on a decimated 12-outlet tree), with every accuracy test within
-      // its bound either way.
     }
+    // With a kept surface the wall triangles already fix the size there; the
+    // metric lets cells grow toward the axis. Otherwise the metric also
+    // drives the refinement of the wall itself, to the size a kept surface
+    // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
+    // interior from the wall, and refining a coarse wall to
+    // CellsAcrossDiameter cost 1.9 times the tetrahedra (736k instead of
+    // 390k on a decimated 12-outlet tree), with every accuracy test within
+    // its bound either way.
     auto setMetric = [&](bool kept) {
       for (vtkIdType v = 0; v < numberOfPoints; ++v)
       {
@@ -280,11 +280,10 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     }
     catch (const TetGenFailed& failure)
     {
-      // TetGen 1.5 gives up on, or crashes on, some surfaces it must keep
-      // triangle by triangle (-Y): near-degenerate triangles that a
-      // decimation left (a 1.1M-triangle subdivided coronary coarsened to 25k
-      // crashed it). Free to split the wall, it meshes most of them; only
-      // when that fails too is the run an error, the first failure's.
+      // A surface TetGen 1.5 cannot keep triangle by triangle (-Y) it may
+      // still mesh when free to split the wall; only when that fails too is
+      // the run an error, the first failure's. (Collapsed triangles, which
+      // crash it either way, are merged away before: SurfaceCoarsening.)
       if (!keepSurface)
       {
         throw;
