@@ -42,7 +42,7 @@ void KeepVesselPiece(VesselInput& input, const std::vector<Eigen::Vector3d>& poi
     input.Surface = PrepareSurface(kept.Surface, what + " (stray pieces dropped)");
     input.Notes.insert(input.Notes.end(), kept.Notes.begin(), kept.Notes.end());
   }
-  if (const WallHoleFilling holes = FillWallHoles(input.Surface); holes.Holes > 0)
+  if (const WallHoleFilling holes = FillWallHoles(input.Surface, points); holes.Holes > 0)
   {
     input.Surface = holes.Surface;
     input.Notes.push_back(DescribeFilledWallHoles(holes));

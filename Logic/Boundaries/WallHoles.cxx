@@ -52,7 +52,7 @@ Eigen::Vector3d Point(vtkPolyData* surface, vtkIdType id)
 
 } // namespace
 
-WallHoleFilling FillWallHoles(vtkPolyData* surface)
+WallHoleFilling FillWallHoles(vtkPolyData* surface, const std::vector<Eigen::Vector3d>& endpoints)
 {
   WallHoleFilling result;
   result.Surface = surface;
@@ -100,6 +100,15 @@ WallHoleFilling FillWallHoles(vtkPolyData* surface)
     for (vtkIdType id : rim) loop.push_back(Point(surface, id));
     const RimShape shape = DescribeLoop(loop);
     if (!(shape.Radius > 0))
+    {
+      continue;
+    }
+    bool claimed = false;
+    for (const Eigen::Vector3d& point : endpoints)
+    {
+      claimed = claimed || (point - shape.Center).norm() <= 1.5 * shape.Radius;
+    }
+    if (claimed)
     {
       continue;
     }

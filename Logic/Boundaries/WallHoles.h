@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 namespace fc {
 
@@ -31,8 +32,11 @@ constexpr double HoleAlignment = 0.8;
 // Closes every open rim of `surface` that is a hole in the wall with a flat
 // patch (CapTriangulator), its triangles taking the cell data (ModelFaceID
 // among them) of the wall triangle beside the rim, its new points the point
-// data of the nearest rim point. Other rims stay open.
-WallHoleFilling FillWallHoles(vtkPolyData* surface);
+// data of the nearest rim point. Other rims stay open, and so does a rim an
+// endpoint is near (within 1.5 of its radii of its centre): a side branch
+// clipped flush with the wall is such a rim, and a point there makes it an
+// outlet.
+WallHoleFilling FillWallHoles(vtkPolyData* surface, const std::vector<Eigen::Vector3d>& endpoints = {});
 
 // "closed 2 small holes in the vessel wall (the largest of radius 0.31 mm,
 // around (x, y, z)) ...": the note that tells the user.

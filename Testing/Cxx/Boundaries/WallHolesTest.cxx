@@ -108,7 +108,7 @@ int SteepCutsStayOpen()
 }
 
 // Holes of 0.1-0.5 R in a closed tube's wall with a ModelFaceID: closed,
-// their patches in the wall's face, every rim gone.
+// their patches in the wall's face, every rim gone; but the one a point is at.
 int HolesAreClosed()
 {
   const fc::Phantom tube = fc::MakeStraightTube(1.0, 10.0, 48);
@@ -158,6 +158,13 @@ int HolesAreClosed()
   vtkDataArray* filledFaces = filled.Surface->GetCellData()->GetArray("ModelFaceID");
   FC_CHECK(filledFaces && filledFaces->GetNumberOfTuples() == filled.Surface->GetNumberOfCells());
   for (vtkIdType c = 0; c < filledFaces->GetNumberOfTuples(); ++c) FC_CHECK(filledFaces->GetTuple1(c) == 7);
+
+  // A point at a hole (a side branch clipped flush with the wall, meant as an
+  // outlet) keeps that rim open.
+  const fc::WallHoleFilling claimed = fc::FillWallHoles(holed, { centers[1] + Eigen::Vector3d(0, 0.1, 0) });
+  std::printf("with a point at the second hole: %d closed, %zu rim(s) left\n", claimed.Holes,
+    fc::FindOpenRims(claimed.Surface).size());
+  FC_CHECK(claimed.Holes == 2 && fc::FindOpenRims(claimed.Surface).size() == 1);
   return EXIT_SUCCESS;
 }
 
