@@ -92,8 +92,28 @@ CenterlineTree TreeForLevels(const TetMesh& mesh, const std::vector<double>& pre
   const Progress& progress, IsobarSet& isobars)
 {
   // The mesh's faces, found by the first pass, serve the next ones.
-  isobars = ExtractIsobars(mesh, pressure, levels, progress, isobars.MeshFaces);
-  return BuildCenterlineTree(isobars, mesh.Boundaries, highest, mean, parameters.Tree, &mesh, &pressure);
+  // The isobars are replaced only once a tree is built from them: a pass
+  // that reaches no outlet leaves the last good pass's tree and isobars.
+  IsobarSet cut = ExtractIsobars(mesh, pressure, levels, progress, isobars.MeshFaces);
+  CenterlineTree tree = BuildCenterlineTree(cut, mesh.Boundaries, highest, mean, parameters.Tree, &mesh, &pressure);
+  isobars = std::move(cut);
+  return tree;
+}
+
+// Two ascending level lists as one, levels closer than `gap` to the one
+// before them dropped.
+std::vector<double> MergeLevels(const std::vector<double>& a, const std::vector<double>& b, double gap)
+{
+  std::vector<double> merged, levels;
+  std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(merged));
+  for (double level : merged)
+  {
+    if (levels.empty() || level > levels.back() + gap)
+    {
+      levels.push_back(level);
+    }
+  }
+  return levels;
 }
 
 } // namespace
@@ -175,16 +195,7 @@ CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& lumen, const
     catch (const ComputeError&)
     {
       const std::vector<double> byVolume = EqualVolumePressureLevels(lumen, pressure, pmin, pmax, n);
-      std::vector<double> merged, levels;
-      std::merge(uniform.begin(), uniform.end(), byVolume.begin(), byVolume.end(), std::back_inserter(merged));
-      const double gap = 1e-9 * (pmax - pmin);
-      for (double level : merged)
-      {
-        if (levels.empty() || level > levels.back() + gap)
-        {
-          levels.push_back(level);
-        }
-      }
+      const std::vector<double> levels = MergeLevels(uniform, byVolume, 1e-9 * (pmax - pmin));
       tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress, details.Isobars);
     }
   }
@@ -197,18 +208,15 @@ CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& lumen, const
       // The measuring pass reached every outlet. Should the arc-length levels
       // leave a gap wider than R' somewhere (a coarse mesh in a wide trunk
       // left an outlet 7 mm past the last linked center), the first pass's
-      // levels join them; failing that, they alone give the tree.
-      const std::vector<double> measuringLevels = details.Isobars.Levels;
+      // levels join them; failing that, the first pass's tree and isobars
+      // stand (TreeForLevels leaves them as they were).
       try
       {
         tree = TreeForLevels(mesh, pressure, levels, highest, mean, parameters, progress, details.Isobars);
       }
       catch (const ComputeError&)
       {
-        std::vector<double> merged;
-        std::merge(levels.begin(), levels.end(), measuringLevels.begin(), measuringLevels.end(), std::back_inserter(merged));
-        merged.erase(std::unique(merged.begin(), merged.end(),
-          [gap = 1e-9 * (pmax - pmin)](double a, double b) { return b <= a + gap; }), merged.end());
+        const std::vector<double> merged = MergeLevels(levels, details.Isobars.Levels, 1e-9 * (pmax - pmin));
         progress.Report("Extracting isobars", 0.7, "arc-length levels left an outlet unreached; adding the first pass's levels");
         try
         {
@@ -217,7 +225,6 @@ CenterlineExtractionDetails ExtractCenterlineDetails(const TetMesh& lumen, const
         catch (const ComputeError&)
         {
           progress.Report("Extracting isobars", 0.8, "the first pass's levels only");
-          tree = TreeForLevels(mesh, pressure, measuringLevels, highest, mean, parameters, progress, details.Isobars);
         }
       }
     }
