@@ -13,26 +13,22 @@
 
 namespace fc {
 
-namespace {
-
-struct RimPlane {
-  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
-  Eigen::Vector3d Normal = Eigen::Vector3d::UnitZ(); // unit area vector of the loop as given
-  double Radius = 0;
-};
-
-RimPlane FitRimPlane(const TriangleMesh& mesh, const std::vector<int>& rim)
+RimPlane FitRimPlane(const std::vector<Eigen::Vector3d>& loop)
 {
   RimPlane plane;
-  for (int id : rim)
+  if (loop.empty())
   {
-    plane.Center += mesh.Points[id];
+    return plane;
   }
-  plane.Center /= static_cast<double>(rim.size());
-  Eigen::Vector3d area = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < rim.size(); ++i)
+  for (const Eigen::Vector3d& p : loop)
   {
-    area += 0.5 * (mesh.Points[rim[i]] - plane.Center).cross(mesh.Points[rim[(i + 1) % rim.size()]] - plane.Center);
+    plane.Center += p;
+  }
+  plane.Center /= static_cast<double>(loop.size());
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < loop.size(); ++i)
+  {
+    area += 0.5 * (loop[i] - plane.Center).cross(loop[(i + 1) % loop.size()] - plane.Center);
   }
   plane.Radius = std::sqrt(area.norm() / M_PI);
   if (area.norm() > 0)
@@ -40,6 +36,19 @@ RimPlane FitRimPlane(const TriangleMesh& mesh, const std::vector<int>& rim)
     plane.Normal = area.normalized();
   }
   return plane;
+}
+
+namespace {
+
+RimPlane FitRimPlane(const TriangleMesh& mesh, const std::vector<int>& rim)
+{
+  std::vector<Eigen::Vector3d> loop;
+  loop.reserve(rim.size());
+  for (int id : rim)
+  {
+    loop.push_back(mesh.Points[id]);
+  }
+  return fc::FitRimPlane(loop); // the public one, which this overload hides
 }
 
 // Does segment pq cross triangle abc (strictly inside both)?

@@ -12,6 +12,15 @@
 
 namespace fc {
 
+// A closed loop's mean plane: its mean point, the unit area vector of the
+// loop as given (UnitZ for a loop of no area) and sqrt(area / pi).
+struct RimPlane {
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d Normal = Eigen::Vector3d::UnitZ();
+  double Radius = 0;
+};
+RimPlane FitRimPlane(const std::vector<Eigen::Vector3d>& loop);
+
 // Largest distance of a rim point from the rim's mean plane, over the rim's
 // radius (sqrt(area / pi)): 0 for a planar rim, tilted or not.
 double RimWarp(const TriangleMesh& mesh, const std::vector<int>& rim);

@@ -1,6 +1,7 @@
 #include "WallHoles.h"
 
 #include "CapTriangulator.h"
+#include "RimTrim.h"
 #include "Errors.h"
 #include "SurfaceCheck.h"
 
@@ -18,30 +19,6 @@
 namespace fc {
 
 namespace {
-
-struct RimShape {
-  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
-  Eigen::Vector3d Normal = Eigen::Vector3d::Zero();
-  double Radius = 0;
-};
-
-RimShape DescribeLoop(const std::vector<Eigen::Vector3d>& loop)
-{
-  RimShape shape;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : loop) mean += p;
-  mean /= static_cast<double>(loop.size());
-  Eigen::Vector3d area = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < loop.size(); ++i)
-  {
-    area += 0.5 * (loop[i] - mean).cross(loop[(i + 1) % loop.size()] - mean);
-  }
-  shape.Center = mean;
-  const double a = area.norm();
-  shape.Normal = a > 0 ? Eigen::Vector3d(area / a) : Eigen::Vector3d::Zero();
-  shape.Radius = std::sqrt(a / M_PI);
-  return shape;
-}
 
 Eigen::Vector3d Point(vtkPolyData* surface, vtkIdType id)
 {
@@ -86,6 +63,7 @@ WallHoleFilling FillWallHoles(vtkPolyData* surface, const std::vector<Eigen::Vec
 
   struct Patch {
     std::vector<vtkIdType> Rim;
+    std::vector<Eigen::Vector3d> Loop; // the rim's points
     CapTriangulation Cap;
     vtkIdType Beside = -1;
   };
@@ -98,7 +76,7 @@ WallHoleFilling FillWallHoles(vtkPolyData* surface, const std::vector<Eigen::Vec
     }
     std::vector<Eigen::Vector3d> loop;
     for (vtkIdType id : rim) loop.push_back(Point(surface, id));
-    const RimShape shape = DescribeLoop(loop);
+    const RimPlane shape = FitRimPlane(loop);
     if (!(shape.Radius > 0))
     {
       continue;
@@ -135,6 +113,7 @@ WallHoleFilling FillWallHoles(vtkPolyData* surface, const std::vector<Eigen::Vec
     Patch patch;
     patch.Rim = rim;
     patch.Cap = TriangulateCap(loop);
+    patch.Loop = std::move(loop);
     patch.Beside = beside;
     if (!patch.Cap.Valid)
     {
@@ -179,7 +158,7 @@ WallHoleFilling FillWallHoles(vtkPolyData* surface, const std::vector<Eigen::Vec
       size_t nearest = 0;
       for (size_t i = 1; i < n; ++i)
       {
-        if ((Point(surface, patch.Rim[i]) - p).squaredNorm() < (Point(surface, patch.Rim[nearest]) - p).squaredNorm()) nearest = i;
+        if ((patch.Loop[i] - p).squaredNorm() < (patch.Loop[nearest] - p).squaredNorm()) nearest = i;
       }
       const vtkIdType id = points->InsertNextPoint(p.data());
       pointData->CopyData(surface->GetPointData(), patch.Rim[nearest], id);
