@@ -29,6 +29,7 @@ flowcenterline_add_test(AortaOpenEndsAccuracyTest SOURCES AortaOpenEndsAccuracyT
 flowcenterline_add_test(EndpointsInsideLumenTest SOURCES EndpointsInsideLumenTest.cxx LIBRARIES ${libraries} FlowCenterlinePhantoms)
 # Holes in the side of the wall are closed; vessel ends, however ragged, are not.
 flowcenterline_add_test(WallHolesTest SOURCES WallHolesTest.cxx LIBRARIES ${libraries} FlowCenterlinePhantoms)
+target_include_directories(WallHolesTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Pipeline) # InputPhantoms.h
 flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
   LIBRARIES ${libraries} FlowCenterlinePhantoms ARGS crossing)
 foreach(part flat ragged)

@@ -2,6 +2,7 @@
 // their rims are cut: tilted, warped, saw-tooth, on marching-cubes walls with
 // and without noise, and plane cuts up to 60 degrees off the cross-section.
 #include "BranchingPhantoms.h"
+#include "InputPhantoms.h"
 #include "OpenEndPhantoms.h"
 #include "SurfaceCheck.h"
 #include "SurfaceReader.h"
@@ -118,32 +119,9 @@ int HolesAreClosed()
   faces->SetName("ModelFaceID");
   for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c) faces->InsertNextValue(7);
   surface->GetCellData()->AddArray(faces);
-  const Eigen::Vector3d centers[] = { { 1, 0, 2.5 }, { 0, 1, 5.0 }, { -1, 0, 7.5 } };
-  const double radii[] = { 0.1, 0.3, 0.5 };
-  surface->BuildLinks();
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    surface->GetCellPoints(c, npts, pts);
-    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
-    for (vtkIdType i = 0; i < npts; ++i)
-    {
-      Eigen::Vector3d p;
-      surface->GetPoint(pts[i], p.data());
-      mid += p / static_cast<double>(npts);
-    }
-    for (int h = 0; h < 3; ++h)
-    {
-      if ((mid - centers[h]).norm() < std::max(radii[h], 0.08))
-      {
-        surface->DeleteCell(c);
-        break;
-      }
-    }
-  }
-  surface->RemoveDeletedCells();
-  const vtkSmartPointer<vtkPolyData> holed = fc::PrepareSurface(surface, "tube with holes");
+  const std::vector<Eigen::Vector3d> centers = { { 1, 0, 2.5 }, { 0, 1, 5.0 }, { -1, 0, 7.5 } };
+  const vtkSmartPointer<vtkPolyData> holed =
+    fctest::WithTrianglesRemovedNear(surface, centers, { 0.1, 0.3, 0.5 }, "tube with holes");
   FC_CHECK(fc::FindOpenRims(holed).size() == 3);
   const fc::WallHoleFilling filled = fc::FillWallHoles(holed);
   std::printf("tube with 3 holes: %d closed, the largest of radius %.3f around (%.2f, %.2f, %.2f); %s\n", filled.Holes,

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace fctest {
@@ -159,6 +160,40 @@ inline vtkSmartPointer<vtkPolyData> WithStrayPieces(const fc::Phantom& phantom, 
   return fc::PrepareSurface(append->GetOutput(), "phantom with stray pieces");
 }
 
+// `surface` with the triangles removed whose centers lie within radii[k] of
+// centers[k], prepared as a read surface is (cell data, ModelFaceID among
+// them, kept).
+inline vtkSmartPointer<vtkPolyData> WithTrianglesRemovedNear(vtkPolyData* surface,
+  const std::vector<Eigen::Vector3d>& centers, const std::vector<double>& radii, const std::string& what)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(surface);
+  result->BuildLinks();
+  for (vtkIdType c = 0; c < result->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    result->GetCellPoints(c, npts, pts);
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      Eigen::Vector3d p;
+      result->GetPoint(pts[i], p.data());
+      mid += p / static_cast<double>(npts);
+    }
+    for (size_t k = 0; k < centers.size(); ++k)
+    {
+      if ((mid - centers[k]).norm() < radii[k])
+      {
+        result->DeleteCell(c);
+        break;
+      }
+    }
+  }
+  result->RemoveDeletedCells();
+  return fc::PrepareSurface(result, what);
+}
+
 // `surface` with the wall triangles removed whose centers lie within
 // `holeRadius` of each of `count` wall points (chosen by seed, away from the
 // phantom's ends, from each other and from narrowings): holes in the side of the wall, as an
@@ -181,33 +216,8 @@ inline vtkSmartPointer<vtkPolyData> WithWallHoles(vtkPolyData* surface, const fc
     for (const Eigen::Vector3d& other : centers) clear = clear && (c - other).norm() > 6 * holeRadius;
     if (clear) centers.push_back(c);
   }
-  vtkNew<vtkIdList> keep;
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->DeepCopy(surface);
-  result->BuildLinks();
-  for (vtkIdType c = 0; c < result->GetNumberOfCells(); ++c)
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    result->GetCellPoints(c, npts, pts);
-    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
-    for (vtkIdType i = 0; i < npts; ++i)
-    {
-      Eigen::Vector3d p;
-      result->GetPoint(pts[i], p.data());
-      mid += p / static_cast<double>(npts);
-    }
-    for (const Eigen::Vector3d& center : centers)
-    {
-      if ((mid - center).norm() < holeRadius)
-      {
-        result->DeleteCell(c);
-        break;
-      }
-    }
-  }
-  result->RemoveDeletedCells();
-  return fc::PrepareSurface(result, "phantom with holes in the wall");
+  return WithTrianglesRemovedNear(surface, centers, std::vector<double>(centers.size(), holeRadius),
+    "phantom with holes in the wall");
 }
 
 // Voxel access on an image of unsigned char labels.
