@@ -159,32 +159,19 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
   const std::vector<double>& wallSize = sizes.EdgeLength;
   progress.Check();
 
-  // Keep the surface as given (-Y) when it already resolves the vessel: almost
-  // every edge within 1.5 x the minimum size. A few long slivers of an input
-  // surface must not force refining all of it; they stay as they are.
-  const double minimumFactor = parameters.CellsAcrossDiameter / std::max(1.0, parameters.MinimumCellsAcrossDiameter);
-  vtkIdType longEdges = 0, edges = 0;
-  vtkIdType npts;
-  const vtkIdType* pts;
   for (vtkIdType c = 0; c < numberOfCells; ++c)
   {
+    vtkIdType npts;
+    const vtkIdType* pts;
     surface->GetCellPoints(c, npts, pts);
     if (npts != 3)
     {
       throw InputError("MeshLumen: cell " + std::to_string(c) + " of the capped surface is not a triangle");
     }
-    for (int i = 0; i < 3; ++i)
-    {
-      double a[3], b[3];
-      surface->GetPoint(pts[i], a);
-      surface->GetPoint(pts[(i + 1) % 3], b);
-      const double length = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-      const double minimumSize = minimumFactor * 0.5 * (wallSize[pts[i]] + wallSize[pts[(i + 1) % 3]]);
-      longEdges += length > 1.5 * minimumSize ? 1 : 0;
-      ++edges;
-    }
   }
-  const bool keepSurface = longEdges <= edges / 100;
+  // Keep the surface as given (-Y) when it already resolves the vessel.
+  const bool keepSurface = FractionOfLongEdges(
+                             surface, [&](vtkIdType v) { return MinimumWallEdgeLength(wallSize[v], parameters); }, 1.5) <= 0.01;
 
   // TetGen's input, output and pools live in this scope only; their memory
   // goes back to the system before the solver allocates its factors.
@@ -211,7 +198,8 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     auto setMetric = [&](bool kept) {
       for (vtkIdType v = 0; v < numberOfPoints; ++v)
       {
-        in.pointmtrlist[v] = MetricPerEdgeLength * (kept ? sizes.AxisEdgeLength[v] : minimumFactor * wallSize[v]);
+        in.pointmtrlist[v] =
+          MetricPerEdgeLength * (kept ? sizes.AxisEdgeLength[v] : MinimumWallEdgeLength(wallSize[v], parameters));
       }
     };
     setMetric(keepSurface);
@@ -220,6 +208,8 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     in.facetmarkerlist = new int[numberOfCells];
     for (vtkIdType c = 0; c < numberOfCells; ++c)
     {
+      vtkIdType npts;
+      const vtkIdType* pts;
       surface->GetCellPoints(c, npts, pts);
       tetgenio::facet& facet = in.facetlist[c];
       tetgenio::init(&facet);

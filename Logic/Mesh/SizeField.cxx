@@ -125,6 +125,11 @@ std::vector<double> EstimateCrossSectionChange(vtkPolyData* surface, const std::
   return change;
 }
 
+double MinimumWallEdgeLength(double wallEdgeLength, const MeshParameters& parameters)
+{
+  return parameters.CellsAcrossDiameter / std::max(1.0, parameters.MinimumCellsAcrossDiameter) * wallEdgeLength;
+}
+
 WallSizes ComputeWallSizes(vtkPolyData* surface, const std::vector<int>& boundaryIds, const BoundaryList& boundaries,
   const MeshParameters& parameters)
 {

@@ -11,6 +11,7 @@
 #include <vtkQuadricDecimation.h>
 #include <vtkNew.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkStaticPointLocator.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -121,6 +122,19 @@ bool Within(vtkPolyData* points, vtkStaticCellLocator* locator, double tolerance
   return true;
 }
 
+// Quadric decimation can lay triangles along a straight vessel as long as the
+// vessel, and TetGen, left to refine such a wall, leaves flat slivers along
+// it with that edge: 1 % of the tetrahedra with an edge over 10 mm on the
+// benchmark's segmented 55 mm trunk, and a straight marching-cubes tube
+// coarsened for --min-cells-across 4 lost every isobar (their cells as wide
+// as the lumen). So a decimation is refused when more than
+// SliverEdgeFraction of its edges are longer than SliverEdgeFactor x the
+// minimum wall size (MinimumWallEdgeLength). Measured: 21-24 % on
+// marching-cubes tubes and that trunk (edges up to 32 x), 1.1-1.5 % on a
+// smooth swept Y, none on VMTK's aorta subdivided twice.
+constexpr double SliverEdgeFactor = 3.0;
+constexpr double SliverEdgeFraction = 0.05;
+
 } // namespace
 
 vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const CappedSurface& capped,
@@ -188,6 +202,11 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
   vtkNew<vtkStaticCellLocator> inputLocator;
   inputLocator->SetDataSet(surface);
   inputLocator->BuildLocator();
+  // The size at a point of a decimation: the one at the nearest point of the
+  // capped surface.
+  vtkNew<vtkStaticPointLocator> cappedPoints;
+  cappedPoints->SetDataSet(cappedSurface);
+  cappedPoints->BuildLocator();
   vtkNew<vtkQuadricDecimation> decimate;
   decimate->SetInputData(surface);
   decimate->VolumePreservationOn();
@@ -212,8 +231,12 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
     merge->SetInputConnection(decimate->GetOutputPort());
     merge->Update();
     vtkPolyData* coarse = merge->GetOutput();
+    auto minimumSizeNear = [&](vtkIdType v) {
+      return MinimumWallEdgeLength(wallSize[cappedPoints->FindClosestPoint(coarse->GetPoint(v))], parameters);
+    };
     if (KeepsTopology(coarse, original, rims) && Within(coarse, inputLocator, tolerance) &&
-      Within(surface, Locator(coarse), tolerance, &skip))
+      Within(surface, Locator(coarse), tolerance, &skip) &&
+      FractionOfLongEdges(coarse, minimumSizeNear, SliverEdgeFactor) <= SliverEdgeFraction)
     {
       auto result = vtkSmartPointer<vtkPolyData>::New();
       result->DeepCopy(coarse);

@@ -5,12 +5,15 @@
 // wall; open ends keep their rims; a surface already at the mesh size is
 // left as it is; and the pipeline meshes the fine Y coarsened, its
 // centerline within 5 % of the radius of the true one away from the junction.
+// A decimation that would leave triangles as long as the vessel is refused.
 #include "BoundaryCutter.h"
 #include "BranchingPhantoms.h"
 #include "FlowCenterlinePipeline.h"
+#include "MarchingCubesPhantoms.h"
 #include "SurfaceCheck.h"
 #include "SurfaceCoarsening.h"
 #include "TestingMacros.h"
+#include "TubePhantoms.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -162,5 +165,36 @@ int main()
     (long long)run.Capped.Surface->GetNumberOfPolys(), run.Mesh.NumberOfTetrahedra(), error);
   FC_CHECK(run.Capped.Surface->GetNumberOfPolys() < fine.ClosedSurface->GetNumberOfPolys() / 3);
   FC_CHECK(error < 0.05 * daughterRadius);
+
+  // A straight marching-cubes tube, as a segmentation gives it: decimated,
+  // its triangles would run the tube's whole length, and TetGen would leave
+  // slivers along the wall with that edge (a tube coarsened for 4 cells
+  // across then lost every isobar). The decimation is refused: the mesh has
+  // no edge longer than the diameter, and the centerline is on the axis, at
+  // the default and at --min-cells-across 4.
+  fc::MarchingCubesOptions grid;
+  grid.Spacing = 0.125;
+  const fc::MarchingCubesPhantom tube = fc::MakeMarchingCubesPhantom(fc::MakeStraightTube(1.0, 12.0, 24), grid);
+  for (const double minimumCells : { 6.0, 4.0 })
+  {
+    fc::PipelineParameters straight;
+    straight.Endpoints = tube.Vessel.Endpoints;
+    straight.Mesh.MinimumCellsAcrossDiameter = minimumCells;
+    const fc::PipelineResult tubeRun = pipeline.Run(tube.Vessel.ClosedSurface, straight);
+    double longest = 0;
+    for (const auto& tet : tubeRun.Mesh.Tetrahedra)
+    {
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          longest = std::max(longest, (tubeRun.Mesh.Points[tet[i]] - tubeRun.Mesh.Points[tet[j]]).norm());
+    }
+    const double tubeError = MeanCenterlineError(tubeRun, tube.Vessel);
+    std::printf("marching-cubes tube, %lld triangles, minimum %.0f cells across: %d tetrahedra, longest edge %.3f mm, "
+                "centerline mean error %.4f mm\n",
+      (long long)tube.Vessel.ClosedSurface->GetNumberOfPolys(), minimumCells, tubeRun.Mesh.NumberOfTetrahedra(), longest,
+      tubeError);
+    FC_CHECK(longest < 2.0);
+    FC_CHECK(tubeError < 0.01);
+  }
   return EXIT_SUCCESS;
 }
