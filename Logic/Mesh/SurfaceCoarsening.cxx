@@ -234,9 +234,12 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
     auto minimumSizeNear = [&](vtkIdType v) {
       return MinimumWallEdgeLength(wallSize[cappedPoints->FindClosestPoint(coarse->GetPoint(v))], parameters);
     };
+    if (FractionOfLongEdges(coarse, minimumSizeNear, SliverEdgeFactor) > SliverEdgeFraction)
+    {
+      break; // keeping more triangles keeps the long ones (the arch: 24 %, then 21 %)
+    }
     if (KeepsTopology(coarse, original, rims) && Within(coarse, inputLocator, tolerance) &&
-      Within(surface, Locator(coarse), tolerance, &skip) &&
-      FractionOfLongEdges(coarse, minimumSizeNear, SliverEdgeFactor) <= SliverEdgeFraction)
+      Within(surface, Locator(coarse), tolerance, &skip))
     {
       auto result = vtkSmartPointer<vtkPolyData>::New();
       result->DeepCopy(coarse);
