@@ -109,7 +109,7 @@ Mesh:
                            (default 6; at most --cells-across, which holds at bifurcations, stenoses;
                            4 with --straight-wall-refinement 3 is fewer tetrahedra, less accurate)
   --straight-wall-refinement F  extract only: --wall-refinement there (default 2)
-  --min-cells-across N     the input surface is kept when it resolves this many (default 6);
+  --min-cells-across N     the input surface is kept when it resolves this many (default 4);
                            the wall of a coarser surface is refined to this many
   --wall-refinement F      cell size at the axis / at the wall, >= 1 (default 1.25)
   --radius-edge-ratio F    TetGen quality bound, > 1.1 (default 1.5)

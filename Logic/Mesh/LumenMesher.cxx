@@ -192,9 +192,9 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     // drives the refinement of the wall itself, to the size a kept surface
     // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
     // interior from the wall, and refining a coarse wall to
-    // CellsAcrossDiameter cost 1.9 times the tetrahedra (736k instead of
-    // 390k on a decimated 12-outlet tree), with every accuracy test within
-    // its bound either way.
+    // CellsAcrossDiameter cost 3.8 times the tetrahedra (736k instead of
+    // 196k on a decimated 12-outlet tree; 390k at 6), with every accuracy
+    // test within its bound either way.
     auto setMetric = [&](bool kept) {
       for (vtkIdType v = 0; v < numberOfPoints; ++v)
       {

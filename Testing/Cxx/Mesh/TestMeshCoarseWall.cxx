@@ -112,20 +112,20 @@ int main()
   return fctest::RunReportingExceptions([&] {
     // R = 1, 10 long, wall triangles 10 long: no default keeps it.
     const fc::CappedSurface tube = MakeNeedleTube(32, 10, 2);
-    fc::MeshParameters parameters; // 8 cells across, 6 to be kept
+    fc::MeshParameters parameters; // 8 cells across, 4 to be kept
     const fc::TetMesh coarse = fc::MeshLumen(tube, parameters);
     parameters.MinimumCellsAcrossDiameter = parameters.CellsAcrossDiameter;
     const fc::TetMesh fine = fc::MeshLumen(tube, parameters);
     const auto [coarseLongest, coarseMean] = WallEdges(coarse);
     const auto [fineLongest, fineMean] = WallEdges(fine);
-    std::printf("refined to 6 cells across: %d tetrahedra, wall edges mean %.3f, longest %.3f\n",
+    std::printf("refined to 4 cells across: %d tetrahedra, wall edges mean %.3f, longest %.3f\n",
       coarse.NumberOfTetrahedra(), coarseMean, coarseLongest);
     std::printf("refined to 8 cells across: %d tetrahedra, wall edges mean %.3f, longest %.3f\n",
       fine.NumberOfTetrahedra(), fineMean, fineLongest);
     // TetGen splits a wall edge while half of it exceeds the size metric,
     // half the edge length asked for (LumenMesher.cxx): edges up to 2 R / N.
     // The local radius of this 32-gon is within 1 % of 1.
-    FC_CHECK(coarseLongest <= 1.02 * 2.0 / 6);
+    FC_CHECK(coarseLongest <= 1.02 * 2.0 / 4);
     FC_CHECK(fineLongest <= 1.02 * 2.0 / 8);
     FC_CHECK(coarseMean > 1.15 * fineMean);
     FC_CHECK(coarse.NumberOfTetrahedra() < 0.8 * fine.NumberOfTetrahedra());
