@@ -37,10 +37,11 @@ struct MeshParameters {
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise TetGen refines its wall to the MinimumCellsAcrossDiameter size
-  // and sizes the interior from it. 4, not 6: TetGen's refinement lands at
-  // about half the size asked for (MetricPerEdgeLength), so 4 gives a
-  // decimated 12-outlet tree 196k instead of 390k tetrahedra, 7.5 instead of
-  // 11.8 s, at the same distance to its true axis (1.43 against 1.46 % of R);
+  // and sizes the interior from it. 4, not 6: a wall TetGen refines comes
+  // out at about 0.6 of the size asked for (branches of R 1.5 mm: 0.42 mm
+  // edges for 0.67 mm), and 4 gives the benchmark's decimated 12-outlet tree
+  // 196k instead of 390k tetrahedra, 7.5 instead of 11.6 s (whole process),
+  // at the same distance to its true axis (1.43 against 1.46 % of R);
   // of the 30 accuracy figures of the flat-end, open-rim and labelmap tests
   // one moved (a stenosis, 0.024 to 0.037 % of R). At 3 an outlet of that tree
   // goes unreached.
