@@ -170,8 +170,8 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     }
   }
   // Keep the surface as given (-Y) when it already resolves the vessel.
-  const bool keepSurface = FractionOfLongEdges(
-                             surface, [&](vtkIdType v) { return MinimumWallEdgeLength(wallSize[v], parameters); }, 1.5) <= 0.01;
+  auto minimumSize = [&](vtkIdType v) { return MinimumWallEdgeLength(wallSize[v], parameters); };
+  const bool keepSurface = FractionOfLongEdges(surface, minimumSize, 1.5) <= 0.01;
 
   // TetGen's input, output and pools live in this scope only; their memory
   // goes back to the system before the solver allocates its factors.
