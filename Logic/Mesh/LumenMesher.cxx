@@ -169,8 +169,13 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       throw InputError("MeshLumen: cell " + std::to_string(c) + " of the capped surface is not a triangle");
     }
   }
-  // Keep the surface as given (-Y) when it already resolves the vessel.
-  auto minimumSize = [&](vtkIdType v) { return MinimumWallEdgeLength(wallSize[v], parameters); };
+  // Keep the surface as given (-Y) when it already resolves the vessel;
+  // otherwise its wall is refined to the minimum size.
+  std::vector<double> minimumSize(numberOfPoints);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    minimumSize[v] = MinimumWallEdgeLength(wallSize[v], parameters);
+  }
   const bool keepSurface = FractionOfLongEdges(surface, minimumSize, 1.5) <= 0.01;
 
   // TetGen's input, output and pools live in this scope only; their memory
@@ -198,8 +203,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     auto setMetric = [&](bool kept) {
       for (vtkIdType v = 0; v < numberOfPoints; ++v)
       {
-        in.pointmtrlist[v] =
-          MetricPerEdgeLength * (kept ? sizes.AxisEdgeLength[v] : MinimumWallEdgeLength(wallSize[v], parameters));
+        in.pointmtrlist[v] = MetricPerEdgeLength * (kept ? sizes.AxisEdgeLength[v] : minimumSize[v]);
       }
     };
     setMetric(keepSurface);

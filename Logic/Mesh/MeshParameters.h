@@ -83,6 +83,14 @@ inline double WallEdgeLength(double localRadius, const MeshParameters& parameter
   return parameters.MaxEdgeLength > 0 ? std::min(size, parameters.MaxEdgeLength) : size;
 }
 
+// The edge length a wall must resolve to be meshed as it is (TetGen -Y), and
+// that a coarser wall is refined to: the wall size at
+// MinimumCellsAcrossDiameter instead of CellsAcrossDiameter.
+inline double MinimumWallEdgeLength(double wallEdgeLength, const MeshParameters& parameters)
+{
+  return parameters.CellsAcrossDiameter / std::max(1.0, parameters.MinimumCellsAcrossDiameter) * wallEdgeLength;
+}
+
 // For a requested size coarser than MinimumCellsAcrossDiameter (the panel's
 // and Slicer's "cells across" field): keep the surface as given whenever it
 // already resolves the requested size.

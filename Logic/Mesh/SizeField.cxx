@@ -8,6 +8,7 @@
 #include <queue>
 #include <utility>
 
+#include <vtkMath.h>
 #include <vtkPolyData.h>
 
 namespace fc {
@@ -125,9 +126,26 @@ std::vector<double> EstimateCrossSectionChange(vtkPolyData* surface, const std::
   return change;
 }
 
-double MinimumWallEdgeLength(double wallEdgeLength, const MeshParameters& parameters)
+double FractionOfLongEdges(vtkPolyData* surface, const std::vector<double>& minimumEdgeLength, double factor)
 {
-  return parameters.CellsAcrossDiameter / std::max(1.0, parameters.MinimumCellsAcrossDiameter) * wallEdgeLength;
+  long long longEdges = 0, edges = 0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, pts);
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      const vtkIdType a = pts[i], b = pts[(i + 1) % npts];
+      double pa[3], pb[3];
+      surface->GetPoint(a, pa);
+      surface->GetPoint(b, pb);
+      const double length = std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
+      longEdges += length > factor * 0.5 * (minimumEdgeLength[a] + minimumEdgeLength[b]) ? 1 : 0;
+      ++edges;
+    }
+  }
+  return edges > 0 ? static_cast<double>(longEdges) / edges : 0.0;
 }
 
 WallSizes ComputeWallSizes(vtkPolyData* surface, const std::vector<int>& boundaryIds, const BoundaryList& boundaries,

@@ -231,10 +231,12 @@ vtkSmartPointer<vtkPolyData> CoarsenFineSurface(vtkPolyData* surface, const Capp
     merge->SetInputConnection(decimate->GetOutputPort());
     merge->Update();
     vtkPolyData* coarse = merge->GetOutput();
-    auto minimumSizeNear = [&](vtkIdType v) {
-      return MinimumWallEdgeLength(wallSize[cappedPoints->FindClosestPoint(coarse->GetPoint(v))], parameters);
-    };
-    if (FractionOfLongEdges(coarse, minimumSizeNear, SliverEdgeFactor) > SliverEdgeFraction)
+    std::vector<double> coarseSize(coarse->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < coarse->GetNumberOfPoints(); ++v)
+    {
+      coarseSize[v] = MinimumWallEdgeLength(wallSize[cappedPoints->FindClosestPoint(coarse->GetPoint(v))], parameters);
+    }
+    if (FractionOfLongEdges(coarse, coarseSize, SliverEdgeFactor) > SliverEdgeFraction)
     {
       break; // keeping more triangles keeps the long ones (the arch: 24 %, then 21 %)
     }

@@ -170,8 +170,9 @@ int main()
   // its triangles would run the tube's whole length, and TetGen would leave
   // slivers along the wall with that edge (a tube coarsened for 4 cells
   // across then lost every isobar). The decimation is refused: the mesh has
-  // no edge longer than the diameter, and the centerline is on the axis, at
-  // the default and at --min-cells-across 4.
+  // no edge longer than the diameter, and the centerline is on the axis
+  // (MeanCenterlineError leaves out the middle 4 mm, the Y's junction), at 6
+  // and at the default 4 minimum cells across.
   fc::MarchingCubesOptions grid;
   grid.Spacing = 0.125;
   const fc::MarchingCubesPhantom tube = fc::MakeMarchingCubesPhantom(fc::MakeStraightTube(1.0, 12.0, 24), grid);
