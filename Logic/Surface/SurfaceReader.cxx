@@ -2,6 +2,7 @@
 #include "SurfaceCheck.h"
 
 #include "Errors.h"
+#include "FaceKey.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -31,6 +32,7 @@
 #include <cstdio>
 #include <vector>
 #include <mutex>
+#include <unordered_map>
 #include <filesystem>
 
 namespace fc {
@@ -154,32 +156,64 @@ double TriangleArea(const double a[3], const double b[3], const double c[3], dou
   return 0.5 * (pb - pa).cross(pc - pa).norm();
 }
 
-// Keeps the triangles that have a non-zero area and the points they use.
+// Whether (a, b, c) is an even permutation of its ascending order.
+bool IsEvenPermutation(vtkIdType a, vtkIdType b, vtkIdType c)
+{
+  const int inversions = (a > b) + (a > c) + (b > c);
+  return inversions % 2 == 0;
+}
+
+bool IsDegenerate(vtkPolyData* input, vtkIdType npts, const vtkIdType* pts)
+{
+  if (npts != 3 || pts[0] == pts[1] || pts[1] == pts[2] || pts[2] == pts[0])
+  {
+    return true;
+  }
+  double a[3], b[3], c[3], longest;
+  input->GetPoint(pts[0], a);
+  input->GetPoint(pts[1], b);
+  input->GetPoint(pts[2], c);
+  return !(TriangleArea(a, b, c, &longest) > 1e-10 * longest * longest);
+}
+
+// Keeps the triangles that have a non-zero area and the points they use, and
+// one triangle of each set of corners: copies of a triangle with opposite
+// orientations cancel (a flap of no volume, which leaves each of its edges
+// shared by four triangles), copies facing the same way are one. Merging the
+// points of triangles smaller than the merge tolerance folds them into such
+// flaps (marching cubes where the surface passes a grid point), and STL
+// writers repeat facets.
 vtkSmartPointer<vtkPolyData> RemoveDegenerateTriangles(vtkPolyData* input)
 {
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkCellArray* polys = input->GetPolys();
+  // Net orientation of each set of corners: +1 per even copy, -1 per odd.
+  std::unordered_map<FaceKey, int, FaceKeyHash> orientation;
+  polys->InitTraversal();
+  while (polys->GetNextCell(npts, pts))
+  {
+    if (IsDegenerate(input, npts, pts)) continue;
+    const FaceKey key =
+      SortedFaceKey(static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]));
+    orientation[key] += IsEvenPermutation(pts[0], pts[1], pts[2]) ? 1 : -1;
+  }
+
   vtkNew<vtkIdList> keptCells;
   std::vector<vtkIdType> newPointId(input->GetNumberOfPoints(), -1);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> triangles;
-  vtkIdType npts;
-  const vtkIdType* pts;
-  vtkCellArray* polys = input->GetPolys();
   polys->InitTraversal();
   for (vtkIdType cellId = 0; polys->GetNextCell(npts, pts); ++cellId)
   {
-    if (npts != 3 || pts[0] == pts[1] || pts[1] == pts[2] || pts[2] == pts[0])
-    {
-      continue;
-    }
-    double a[3], b[3], c[3], longest;
-    input->GetPoint(pts[0], a);
-    input->GetPoint(pts[1], b);
-    input->GetPoint(pts[2], c);
-    if (!(TriangleArea(a, b, c, &longest) > 1e-10 * longest * longest))
-    {
-      continue;
-    }
+    if (IsDegenerate(input, npts, pts)) continue;
+    const FaceKey key =
+      SortedFaceKey(static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]));
+    int& net = orientation[key];
+    const int sign = IsEvenPermutation(pts[0], pts[1], pts[2]) ? 1 : -1;
+    if (net * sign <= 0) continue; // cancelled, already kept, or facing the other way
+    net = 0;
     vtkIdType ids[3];
     for (int k = 0; k < 3; ++k)
     {
@@ -362,9 +396,15 @@ vtkSmartPointer<vtkPolyData> PrepareSurface(vtkPolyData* input, const std::strin
   input->GetBounds(bounds);
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputConnection(triangulate->GetOutputPort());
+  // Points closer than 1e-9 of the diagonal are one (below float precision,
+  // so repeated STL corners and double-to-float copies merge). A larger
+  // tolerance folds the triangles smaller than it, which marching cubes makes
+  // where the surface passes a grid point, into flaps and self-intersections:
+  // on a noisy marching-cubes stenosis (PipelineFlatEndsTest stenosis 0.05 0
+  // 0.06) 1e-6 made both, 1e-9 and 0 neither.
   clean->PointMergingOn();
   clean->ToleranceIsAbsoluteOff();
-  clean->SetTolerance(1e-6);
+  clean->SetTolerance(1e-9);
   clean->ConvertPolysToLinesOff();
   clean->ConvertLinesToPointsOff();
   clean->ConvertStripsToPolysOn();

@@ -30,6 +30,9 @@ flowcenterline_add_test(EndpointsInsideLumenTest SOURCES EndpointsInsideLumenTes
 # Holes in the side of the wall are closed; vessel ends, however ragged, are not.
 flowcenterline_add_test(WallHolesTest SOURCES WallHolesTest.cxx LIBRARIES ${libraries} FlowCenterlinePhantoms)
 target_include_directories(WallHolesTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Pipeline) # InputPhantoms.h
+# Flaps and repeated facets, and a noisy marching-cubes vessel, through PrepareSurface.
+flowcenterline_add_test(PreparedSurfaceTest SOURCES PreparedSurfaceTest.cxx
+  LIBRARIES ${libraries} FlowCenterlinePhantoms FlowCenterlineMesh VTK::FiltersSources)
 flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
   LIBRARIES ${libraries} FlowCenterlinePhantoms ARGS crossing)
 foreach(part flat ragged)
