@@ -303,8 +303,11 @@ std::vector<VesselEnd> FindClosedSurfaceEnds(vtkPolyData* surface, const Progres
   const double meanEdge = edgeSum / (3.0 * mesh.Triangles.size());
   auto measureFlatOrRound = [&](int tip, VesselEnd& end) {
     measure(tip, end);
-    // The tip of an oblique or rough end can lie on the wall beside the face.
-    const FlatEnd flat = FindFlatEnd(mesh, pointTriangles, mesh.Points[tip], std::max(3 * meanEdge, 0.6 * end.Radius));
+    // The tip of an oblique or rough end can lie on the wall beside the face,
+    // and the ring around a sharp tip is small: search at least 0.6 of the
+    // vessel's mean radius around it.
+    const FlatEnd flat =
+      FindFlatEnd(mesh, pointTriangles, mesh.Points[tip], std::max({ 3 * meanEdge, 0.6 * end.Radius, 0.6 * globalRadius }));
     if (flat.Found)
     {
       end.Point = flat.Center;

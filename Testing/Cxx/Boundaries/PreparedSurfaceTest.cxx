@@ -7,7 +7,10 @@
 //  - the 70 % stenosis of PipelineFlatEndsTest with wall noise of 6 % of R on
 //    a 0.05 R grid: merging points within 1e-6 of the diagonal folded its
 //    sub-micron triangles into a flap ("the surface is not manifold") and,
-//    the flap removed, into crossing triangles.
+//    the flap removed, into crossing triangles;
+//  - the same at 45 degrees to the grid with 7 % noise, ends found with no
+//    endpoints given: the inlet's sharp tip (its ring 0.36 R) was searched
+//    too narrowly for the flat face beside it, and the end put on the tip.
 #include "BoundaryCutter.h"
 #include "CappedSurfaceChecks.h"
 #include "MarchingCubesPhantoms.h"
@@ -25,6 +28,7 @@
 #include <vtkSphereSource.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -102,14 +106,20 @@ int Flaps()
   return EXIT_SUCCESS;
 }
 
-int NoisyMarchingCubesStenosis()
+fc::MarchingCubesPhantom NoisyStenosis(double angle, double noise)
 {
   const fc::Phantom source = fc::MakeStenosisTube(1.0, 12.0, 0.7, 4.0, 24);
   fc::MarchingCubesOptions options;
   options.Spacing = 0.05;
-  options.NoiseSigma = 0.06;
+  options.Rotation = fc::RotationDegrees(angle, Eigen::Vector3d(0.3, 1.0, 0.2));
+  options.NoiseSigma = noise;
   options.Seed = 13;
-  const fc::MarchingCubesPhantom mc = fc::MakeMarchingCubesPhantom(source, options);
+  return fc::MakeMarchingCubesPhantom(source, options);
+}
+
+int NoisyMarchingCubesStenosis()
+{
+  const fc::MarchingCubesPhantom mc = NoisyStenosis(0, 0.06);
   fc::VesselInputOptions inputOptions;
   inputOptions.Inlet = mc.Vessel.Endpoints.front();
   inputOptions.Outlets.assign(mc.Vessel.Endpoints.begin() + 1, mc.Vessel.Endpoints.end());
@@ -127,6 +137,33 @@ int NoisyMarchingCubesStenosis()
   return EXIT_SUCCESS;
 }
 
+int EndsOfObliqueNoisyStenosis()
+{
+  const fc::MarchingCubesPhantom mc = NoisyStenosis(45, 0.07);
+  const double R = mc.Vessel.NominalRadius;
+  fc::VesselInputOptions inputOptions;
+  inputOptions.AutoEndpoints = true;
+  const fc::VesselInput input = fc::ResolveEndpoints(mc.Vessel.ClosedSurface, inputOptions, "oblique noisy stenosis");
+  FC_CHECK(input.Endpoints.size() == mc.Vessel.Endpoints.size());
+  for (const Eigen::Vector3d& q : input.Endpoints)
+  {
+    size_t k = 0;
+    for (size_t j = 1; j < mc.Vessel.Endpoints.size(); ++j)
+    {
+      if ((mc.Vessel.Endpoints[j] - q).norm() < (mc.Vessel.Endpoints[k] - q).norm()) k = j;
+    }
+    const double toPlane = std::fabs((q - mc.Vessel.Endpoints[k]).dot(mc.EndNormals[k]));
+    const double toCentre = (q - mc.Vessel.Endpoints[k]).norm();
+    std::printf("oblique noisy stenosis: found end %.3f R off end %zu's plane, %.3f R from its centre\n", toPlane / R, k,
+      toCentre / R);
+    FC_CHECK(toPlane <= 1e-3 * R);
+    FC_CHECK(toCentre <= 1.0 * R);
+  }
+  const fc::CappedSurface capped = fc::CutAndCapBoundaries(input.Surface, input.Endpoints);
+  FC_CHECK(fctest::CheckCappedSurface(capped, input.Endpoints.size(), nullptr) == EXIT_SUCCESS);
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int main()
@@ -134,6 +171,7 @@ int main()
   return fctest::RunReportingExceptions([] {
     FC_CHECK(Flaps() == EXIT_SUCCESS);
     FC_CHECK(NoisyMarchingCubesStenosis() == EXIT_SUCCESS);
+    FC_CHECK(EndsOfObliqueNoisyStenosis() == EXIT_SUCCESS);
     return EXIT_SUCCESS;
   });
 }
