@@ -2,10 +2,12 @@
 // paper's Tables 1-2: not a test (it asserts nothing), a command to measure
 // the effect of each knob. One flow solve per geometry, then one centerline
 // extraction per variant.
-//   PipelineAccuracyReport aorta [dump] [subdivide=N] [keep-fine-surface] [variant label...]
+//   PipelineAccuracyReport aorta [dump] [subdivide=N] [linear] [keep-fine-surface] [extract-mesh] [variant label...]
 //                                         VMTK reference vs our paths; the surface
-//                                         Loop-subdivided N times first, meshed as
-//                                         given or coarsened (the default)
+//                                         Loop-subdivided (or linearly: flat
+//                                         patches) N times first, meshed as
+//                                         given or coarsened (the default), on the
+//                                         mesh of `flow` or (extract-mesh) of `extract`
 //   PipelineAccuracyReport tables         paper's Tables 1-2 through the pipeline
 #include "CenterlineExtraction.h"
 #include "Errors.h"
@@ -15,6 +17,8 @@
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 
+#include <vtkSubdivisionFilter.h>
+#include <vtkLinearSubdivisionFilter.h>
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkNew.h>
 
@@ -94,7 +98,8 @@ void ReportAortaVariant(const fc::PipelineResult& run, const fctest::ReferenceCe
   }
 }
 
-int Aorta(bool dump, const std::vector<std::string>& only, int subdivisions, bool keepFineSurface)
+int Aorta(bool dump, const std::vector<std::string>& only, int subdivisions, bool linear, bool keepFineSurface,
+  bool extractMesh)
 {
   const std::string surfacePath = fctest::SharedDataFile("vmtk/aorta-surface.vtp");
   const std::string referencePath = fctest::SharedDataFile("vmtk/aorta-centerline.vtp");
@@ -107,16 +112,18 @@ int Aorta(bool dump, const std::vector<std::string>& only, int subdivisions, boo
   vtkSmartPointer<vtkPolyData> surface = fc::ReadSurface(surfacePath);
   if (subdivisions > 0)
   {
-    vtkNew<vtkLoopSubdivisionFilter> subdivide;
+    vtkSmartPointer<vtkSubdivisionFilter> subdivide;
+    if (linear) subdivide = vtkSmartPointer<vtkLinearSubdivisionFilter>::New();
+    else subdivide = vtkSmartPointer<vtkLoopSubdivisionFilter>::New();
     subdivide->SetInputData(surface);
     subdivide->SetNumberOfSubdivisions(subdivisions);
     subdivide->Update();
     surface = fc::PrepareSurface(subdivide->GetOutput(), "subdivided aorta");
-    std::printf("aorta Loop-subdivided %d times: %lld triangles%s\n", subdivisions,
+    std::printf("aorta %s-subdivided %d times: %lld triangles%s\n", linear ? "linearly" : "Loop", subdivisions,
       (long long)surface->GetNumberOfPolys(), keepFineSurface ? ", meshed as given" : "");
   }
   fc::FlowCenterlinePipeline pipeline;
-  const fc::PipelineResult run = pipeline.RunFlow(surface, parameters);
+  const fc::PipelineResult run = extractMesh ? pipeline.Run(surface, parameters) : pipeline.RunFlow(surface, parameters);
   std::printf("aorta: %d tets; reference mean radius %.3f mm (5 %% = %.3f mm)\n", run.Mesh.NumberOfTetrahedra(),
     reference.MeanRadius, 0.05 * reference.MeanRadius);
   std::vector<Variant> variants = {
@@ -184,19 +191,21 @@ int main(int argc, char* argv[])
   try
   {
     const std::string mode = argc > 1 ? argv[1] : "aorta";
-    bool dump = false, keepFineSurface = false;
+    bool dump = false, keepFineSurface = false, linear = false, extractMesh = false;
     int subdivisions = 0;
     std::vector<std::string> only;
     for (int i = 2; i < argc; ++i)
     {
       if (!std::strcmp(argv[i], "dump")) dump = true;
       else if (!std::strcmp(argv[i], "keep-fine-surface")) keepFineSurface = true;
+      else if (!std::strcmp(argv[i], "linear")) linear = true;
+      else if (!std::strcmp(argv[i], "extract-mesh")) extractMesh = true;
       else if (!std::strncmp(argv[i], "subdivide=", 10)) subdivisions = std::atoi(argv[i] + 10);
       else only.push_back(argv[i]);
     }
-    if (mode == "aorta") return Aorta(dump, only, subdivisions, keepFineSurface);
+    if (mode == "aorta") return Aorta(dump, only, subdivisions, linear, keepFineSurface, extractMesh);
     if (mode == "torus") return TorusNodes(only.empty() ? 0 : std::stoi(only[0]));
-    std::fprintf(stderr, "usage: %s aorta [dump] [subdivide=N] [keep-fine-surface] [variant label...] | tables\n", argv[0]);
+    std::fprintf(stderr, "usage: %s aorta [dump] [subdivide=N] [linear] [keep-fine-surface] [extract-mesh] [variant label...] | tables\n", argv[0]);
     return EXIT_FAILURE;
   }
   catch (const std::exception& e)
