@@ -7,6 +7,7 @@
 // second batch run over the same DIR skips done cases and retries the rest.
 #include "AtomicFile.h"
 #include "Commands.h"
+#include "Csv.h"
 #include "Errors.h"
 #include "TextFile.h"
 
@@ -68,105 +69,6 @@ std::string Lower(std::string text)
   return text;
 }
 
-// RFC 4180 records: fields separated by commas, optionally in double quotes
-// (a quoted field may hold commas, newlines and "" for a quote). Blank lines
-// and lines starting with '#' are skipped. Each record keeps its first line.
-std::vector<std::pair<int, std::vector<std::string>>> ReadCsv(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(path + ": the case list cannot be read (does it exist?)");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  std::vector<std::pair<int, std::vector<std::string>>> records;
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false, fieldWasQuoted = false, lineStart = true;
-  int line = 1, recordLine = 1;
-  auto endField = [&]() {
-    fields.push_back(fieldWasQuoted ? field : Trim(field));
-    field.clear();
-    fieldWasQuoted = false;
-  };
-  auto endRecord = [&]() {
-    endField();
-    const bool blank = fields.size() == 1 && fields[0].empty() && !fieldWasQuoted;
-    if (!blank)
-    {
-      records.emplace_back(recordLine, fields);
-    }
-    fields.clear();
-  };
-  for (size_t i = 0; i < text.size(); ++i)
-  {
-    const char c = text[i];
-    if (lineStart && !quoted && c == '#')
-    {
-      while (i < text.size() && text[i] != '\n')
-      {
-        ++i;
-      }
-      ++line;
-      recordLine = line;
-      continue;
-    }
-    lineStart = false;
-    if (quoted)
-    {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
-      {
-        field += '"';
-        ++i;
-      }
-      else if (c == '"')
-      {
-        quoted = false;
-      }
-      else
-      {
-        line += c == '\n' ? 1 : 0;
-        field += c;
-      }
-    }
-    else if (c == '"' && Trim(field).empty())
-    {
-      field.clear();
-      quoted = true;
-      fieldWasQuoted = true;
-    }
-    else if (c == ',')
-    {
-      endField();
-    }
-    else if (c == '\n')
-    {
-      endRecord();
-      ++line;
-      recordLine = line;
-      lineStart = true;
-    }
-    else if (c != '\r' && !(fieldWasQuoted && (c == ' ' || c == '\t')))
-    {
-      if (fieldWasQuoted)
-      {
-        throw InputError(path + ":" + std::to_string(line) + ": text after a closing quote");
-      }
-      field += c;
-    }
-  }
-  if (quoted)
-  {
-    throw InputError(path + ":" + std::to_string(recordLine) + ": a quoted field is not closed");
-  }
-  if (!field.empty() || !fields.empty() || fieldWasQuoted)
-  {
-    endRecord();
-  }
-  return records;
-}
 
 std::vector<std::string> Split(const std::string& text, char separator)
 {
@@ -231,19 +133,19 @@ std::string FolderName(const std::string& text)
 
 std::vector<BatchCase> ReadCaseList(const std::string& path)
 {
-  const auto records = ReadCsv(path);
+  const std::vector<CsvRecord> records = ReadCsvFile(path).Records;
   std::vector<std::string> columns = { "input", "inlet", "outlets", "options" };
   size_t first = 0;
-  if (!records.empty() && !records[0].second.empty() &&
-    (Lower(records[0].second[0]) == "input" || Lower(records[0].second[0]) == "case"))
+  if (!records.empty() && !records[0].Fields.empty() &&
+    (Lower(records[0].Fields[0]) == "input" || Lower(records[0].Fields[0]) == "case"))
   {
     columns.clear();
-    for (const std::string& column : records[0].second)
+    for (const std::string& column : records[0].Fields)
     {
       const std::string name = Lower(column);
       if (name != "case" && name != "input" && name != "inlet" && name != "outlets" && name != "options")
       {
-        throw InputError(path + ":" + std::to_string(records[0].first) + ": unknown column '" + column +
+        throw InputError(path + ":" + std::to_string(records[0].Line) + ": unknown column '" + column +
           "' (columns: case, input, inlet, outlets, options)");
       }
       columns.push_back(name);
@@ -255,20 +157,20 @@ std::vector<BatchCase> ReadCaseList(const std::string& path)
   std::set<std::string> names;
   for (size_t r = first; r < records.size(); ++r)
   {
-    const auto& record = records[r];
-    const std::string where = path + ":" + std::to_string(record.first);
-    if (record.second.size() > columns.size())
+    const CsvRecord& record = records[r];
+    const std::string where = path + ":" + std::to_string(record.Line);
+    if (record.Fields.size() > columns.size())
     {
-      throw InputError(where + ": " + std::to_string(record.second.size()) + " fields, but the list has " +
+      throw InputError(where + ": " + std::to_string(record.Fields.size()) + " fields, but the list has " +
         std::to_string(columns.size()) + " columns (quote fields holding commas: \"X,Y,Z\")");
     }
     std::map<std::string, std::string> values;
-    for (size_t c = 0; c < record.second.size(); ++c)
+    for (size_t c = 0; c < record.Fields.size(); ++c)
     {
-      values[columns[c]] = record.second[c];
+      values[columns[c]] = record.Fields[c];
     }
     BatchCase item;
-    item.Row = record.first;
+    item.Row = record.Line;
     item.Input = values["input"];
     if (item.Input.empty())
     {
@@ -443,18 +345,12 @@ CaseOutcome RunCase(const std::string& tool, const BatchCase& item, const std::s
   return outcome;
 }
 
-std::string CsvField(const std::string& text)
+// The summary holds one line per case: line breaks in a message become spaces.
+std::string OneLine(std::string text)
 {
-  if (text.find_first_of(",\"\n\r") == std::string::npos)
-  {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (char c : text)
-  {
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' || c == '\r' ? ' ' : c);
-  }
-  return quoted + "\"";
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
 }
 
 void WriteSummary(const std::string& path, const std::vector<BatchCase>& cases, const std::vector<CaseOutcome>& outcomes)
@@ -464,8 +360,7 @@ void WriteSummary(const std::string& path, const std::vector<BatchCase>& cases, 
   {
     char seconds[32];
     std::snprintf(seconds, sizeof(seconds), "%.2f", outcomes[i].Seconds);
-    text += CsvField(cases[i].Name) + "," + outcomes[i].Status + "," + std::to_string(outcomes[i].ExitCode) + "," +
-      CsvField(outcomes[i].Error) + "," + seconds + "\n";
+    text += CsvRow({ cases[i].Name, outcomes[i].Status, std::to_string(outcomes[i].ExitCode), OneLine(outcomes[i].Error), seconds });
   }
   WriteTextFile(text, path);
 }

@@ -17,7 +17,7 @@ CC=clang CXX=clang++ cmake -S "$source_dir" -B "$build_dir" -G Ninja -DCMAKE_BUI
   -DFLOWCENTERLINE_ENABLE_SANITIZERS=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
   -DFLOWCENTERLINE_FUZZ_SECONDS="$seconds" > "$build_dir.configure.log" 2>&1 \
   || { cat "$build_dir.configure.log"; exit 1; }
-cmake --build "$build_dir" -j "$(nproc)" --target FuzzJson FuzzPointList FuzzSegmentationHeader
+cmake --build "$build_dir" -j "$(nproc)" --target FuzzJson FuzzPointList FuzzCsv FuzzSegmentationHeader
 cd "$build_dir"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"

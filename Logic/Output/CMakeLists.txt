@@ -1,6 +1,7 @@
 add_library(FlowCenterlineOutput STATIC
   Json.cxx
   TextFile.cxx
+  Csv.cxx
   CenterlinePolyData.cxx
   Markups.cxx
   MarkupsFcsv.cxx

@@ -1,46 +1,13 @@
 #include "MarkupsFcsv.h"
+#include "Csv.h"
 #include "Errors.h"
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 namespace fc {
 
 namespace {
-
-std::vector<std::string> SplitCsvLine(const std::string& line)
-{
-  // Slicer quotes a field holding a comma; quotes inside are doubled.
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i)
-  {
-    const char c = line[i];
-    if (c == '"')
-    {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"')
-      {
-        fields.back() += '"';
-        ++i;
-      }
-      else
-      {
-        quoted = !quoted;
-      }
-    }
-    else if (c == ',' && !quoted)
-    {
-      fields.emplace_back();
-    }
-    else if (c != '\r')
-    {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
 
 bool ParseDouble(const std::string& text, double& value)
 {
@@ -53,38 +20,28 @@ bool ParseDouble(const std::string& text, double& value)
 
 std::vector<MarkupsControlPoint> ReadPointListFcsv(const std::string& path)
 {
-  std::ifstream stream(path);
-  if (!stream)
-  {
-    throw InputError(path + ": cannot be read");
-  }
+  const CsvText csv = ReadCsvFile(path);
   bool ras = true; // Slicer's default before it wrote the coordinate system
-  std::vector<MarkupsControlPoint> points;
-  std::string line;
-  int number = 0;
-  while (std::getline(stream, line))
+  for (const CsvRecord& comment : csv.Comments)
   {
-    ++number;
-    if (line.empty() || line == "\r")
+    const std::string& line = comment.Fields.front();
+    const size_t at = line.find("CoordinateSystem");
+    if (at != std::string::npos)
     {
-      continue;
+      const size_t equals = line.find('=', at);
+      const std::string value = equals == std::string::npos ? std::string() : line.substr(equals + 1);
+      ras = value.find("LPS") == std::string::npos && value.find('1') == std::string::npos;
     }
-    if (line[0] == '#')
-    {
-      const size_t at = line.find("CoordinateSystem");
-      if (at != std::string::npos)
-      {
-        const std::string value = line.substr(line.find('=', at) == std::string::npos ? line.size() : line.find('=', at) + 1);
-        ras = value.find("LPS") == std::string::npos && value.find('1') == std::string::npos;
-      }
-      continue;
-    }
-    const std::vector<std::string> fields = SplitCsvLine(line);
+  }
+  std::vector<MarkupsControlPoint> points;
+  for (const CsvRecord& record : csv.Records)
+  {
+    const std::vector<std::string>& fields = record.Fields;
     MarkupsControlPoint point;
     double x = 0, y = 0, z = 0;
     if (fields.size() < 4 || !ParseDouble(fields[1], x) || !ParseDouble(fields[2], y) || !ParseDouble(fields[3], z))
     {
-      throw InputError(path + ", line " + std::to_string(number) + ": not a point list row (id,x,y,z,...)");
+      throw InputError(path + ", line " + std::to_string(record.Line) + ": not a point list row (id,x,y,z,...)");
     }
     point.Position = ras ? Eigen::Vector3d(-x, -y, z) : Eigen::Vector3d(x, y, z);
     point.Selected = fields.size() <= 9 || fields[9] != "0";

@@ -1,4 +1,5 @@
 #include "MeasurementsCsv.h"
+#include "Csv.h"
 #include "Json.h"
 #include "MeasurementsTable.h"
 #include "TextFile.h"
@@ -12,22 +13,6 @@
 namespace fc {
 
 namespace {
-// RFC 4180 quoting when needed.
-std::string Text(const std::string& text)
-{
-  if (text.find_first_of(",\"\r\n") == std::string::npos)
-  {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (char c : text)
-  {
-    quoted += c;
-    if (c == '"') { quoted += '"'; }
-  }
-  return quoted + "\"";
-}
-
 // Undefined values (negative ids, NaN) are empty cells.
 std::string Cell(vtkAbstractArray* column, vtkIdType row)
 {
@@ -41,7 +26,7 @@ std::string Cell(vtkAbstractArray* column, vtkIdType row)
     const double value = doubles->GetValue(row);
     return std::isfinite(value) ? FormatJsonNumber(value, true) : std::string();
   }
-  return Text(column->GetVariantValue(row).ToString());
+  return CsvField(column->GetVariantValue(row).ToString());
 }
 } // namespace
 
@@ -51,7 +36,7 @@ std::string FormatMeasurementsCsv(const CenterlineMeasurements& measurements)
   std::string csv;
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
   {
-    csv += (c ? "," : "") + std::string(table->GetColumnName(c));
+    csv += (c ? "," : "") + CsvField(table->GetColumnName(c));
   }
   csv += "\n";
   for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)

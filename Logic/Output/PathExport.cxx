@@ -1,4 +1,5 @@
 #include "PathExport.h"
+#include "Csv.h"
 #include "CenterlinePolyData.h"
 #include "CurveGeometry.h"
 #include "Errors.h"
@@ -197,11 +198,9 @@ std::string FormatPathCsv(const PlanningPath& path)
     const double values[] = { s.Abscissa, s.Position.x(), s.Position.y(), s.Position.z(), s.Tangent.x(), s.Tangent.y(),
       s.Tangent.z(), s.Normal.x(), s.Normal.y(), s.Normal.z(), s.Binormal.x(), s.Binormal.y(), s.Binormal.z(), s.Radius,
       s.Curvature };
-    for (size_t k = 0; k < sizeof(values) / sizeof(values[0]); ++k)
-    {
-      text += (k ? "," : "") + Number(values[k]);
-    }
-    text += "\n";
+    std::vector<std::string> fields;
+    for (const double value : values) fields.push_back(Number(value));
+    text += CsvRow(fields);
   }
   return text;
 }

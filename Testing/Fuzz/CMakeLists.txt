@@ -1,5 +1,6 @@
 # libFuzzer targets for the parsers the project writes itself: JSON, Slicer
-# point lists (.mrk.json) and the .seg.nrrd header.
+# point lists (.mrk.json), comma-separated text (case lists, .fcsv) and the
+# .seg.nrrd header.
 #
 # With clang each target links libFuzzer (plus ASan/UBSan) and CTest fuzzes it
 # for FLOWCENTERLINE_FUZZ_SECONDS, starting from the committed corpus in
@@ -48,6 +49,7 @@ endfunction()
 
 fc_add_fuzz_target(FuzzJson LIBRARIES FlowCenterlineOutput)
 fc_add_fuzz_target(FuzzPointList LIBRARIES FlowCenterlineOutput)
+fc_add_fuzz_target(FuzzCsv LIBRARIES FlowCenterlineOutput)
 # The header parser alone: the rest of FlowCenterlineSegmentation needs ITK,
 # whose 5.2 headers refuse clang 14 ("Unsupported compiler").
 set(segmentationDir ${CMAKE_CURRENT_SOURCE_DIR}/../../Logic/Segmentation)

@@ -1,6 +1,7 @@
 flowcenterline_add_test(TestJson SOURCES TestJson.cxx LIBRARIES FlowCenterlineOutput)
 flowcenterline_add_test(TestCenterlinePolyData SOURCES TestCenterlinePolyData.cxx LIBRARIES FlowCenterlineOutput VTK::IOXML)
 flowcenterline_add_test(TestMarkups SOURCES TestMarkups.cxx LIBRARIES FlowCenterlineOutput)
+flowcenterline_add_test(TestCsv SOURCES TestCsv.cxx LIBRARIES FlowCenterlineOutput)
 flowcenterline_add_test(TestCenterlineOutputs SOURCES TestCenterlineOutputs.cxx LIBRARIES FlowCenterlineOutput VTK::IOXML)
 flowcenterline_add_test(TestPathExport SOURCES TestPathExport.cxx LIBRARIES FlowCenterlineOutput VTK::IOXML)
 target_compile_definitions(TestPathExport PRIVATE FLOWCENTERLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
