@@ -4,6 +4,7 @@
 #include <itkImageFileReader.h>
 #include <itkImageIOBase.h>
 #include <itkImageIOFactory.h>
+#include <itkMetaDataObject.h>
 #include <itkMetaImageIOFactory.h>
 #include <itkNiftiImageIOFactory.h>
 #include <itkNrrdImageIOFactory.h>
@@ -47,6 +48,37 @@ void RegisterImageIOFactories()
     RegisterOnce<itk::NiftiImageIOFactory>();
     RegisterOnce<itk::MetaImageIOFactory>();
   });
+}
+
+std::map<std::string, std::string> ReadImageHeaderFields(const std::string& path)
+{
+  itk::Object::GlobalWarningDisplayOff();
+  RegisterImageIOFactories();
+  std::map<std::string, std::string> fields;
+  try
+  {
+    itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+    if (!io)
+    {
+      throw InputError(path + ": not a readable image (NRRD, NIfTI or MetaImage)");
+    }
+    io->SetFileName(path);
+    io->ReadImageInformation();
+    const itk::MetaDataDictionary& dictionary = io->GetMetaDataDictionary();
+    for (const std::string& key : dictionary.GetKeys())
+    {
+      std::string value;
+      if (itk::ExposeMetaData<std::string>(dictionary, key, value))
+      {
+        fields[key] = value;
+      }
+    }
+  }
+  catch (const itk::ExceptionObject& error)
+  {
+    throw InputError(path + ": cannot read the image header: " + std::string(error.GetDescription()));
+  }
+  return fields;
 }
 
 ItkVolume ReadItkVolume(const std::string& path, int layer)

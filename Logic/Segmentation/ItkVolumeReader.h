@@ -5,6 +5,7 @@
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
+#include <map>
 #include <string>
 
 namespace fc {
@@ -21,6 +22,11 @@ struct ItkVolume {
 // InputError naming path: unreadable file, an image that is not 3-D, an
 // absent layer.
 ItkVolume ReadItkVolume(const std::string& path, int layer);
+
+// The text fields of an image's header as ITK reads them: for NRRD every
+// "key:=value" pair, NRRD's escapes (a backslash written twice, \\n for a
+// line break) undone. Throws InputError naming path when no ITK IO reads it.
+std::map<std::string, std::string> ReadImageHeaderFields(const std::string& path);
 
 // Registers ITK's NRRD, NIfTI and MetaImage IO (once; ReadItkVolume calls it).
 // Needed where ITK_NO_IO_FACTORY_REGISTER_MANAGER is set, as in a Slicer

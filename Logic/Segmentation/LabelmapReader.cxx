@@ -52,15 +52,15 @@ BinaryLabelmap ReadBinaryLabelmap(const std::string& path, const LabelmapReadOpt
   }
   const std::string lower = Lower(path);
 
-  // Segments first, from our own header parser: it tells which layer and
-  // label value the lumen is before ITK reads any voxel.
+  // Segments first, from the header alone: they tell which layer and label
+  // value the lumen is before ITK reads any voxel.
   LabelSelection selection = options.Selection;
   int layer = 0;
   std::string what = path;
   std::vector<SegmentInfo> segments;
   if (IsNrrd(lower))
   {
-    segments = ParseSegments(ReadNrrdHeaderText(path), path);
+    segments = ParseSegments(ReadImageHeaderFields(path), path);
   }
   if (!segments.empty() && !selection.Threshold && !selection.Label)
   {

@@ -3,7 +3,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 
 namespace fc {
 
@@ -41,77 +40,12 @@ bool ParseWholeInteger(const std::string& text, long long minimum, long long max
 
 } // namespace
 
-std::string ReadNrrdHeaderText(const std::string& path, size_t maxBytes)
+std::vector<SegmentInfo> ParseSegments(const std::map<std::string, std::string>& headerFields, const std::string& sourceName)
 {
-  std::ifstream file(path, std::ios::binary);
-  if (!file)
-  {
-    throw InputError(path + ": cannot open the file");
-  }
-  // Bounded read: a binary file without line breaks must not be read whole.
-  std::string text;
-  std::string line;
-  char c = 0;
-  while (text.size() + line.size() < maxBytes && file.get(c))
-  {
-    if (c != '\n')
-    {
-      line += c;
-      continue;
-    }
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    if (line.empty())
-    {
-      break; // the data (or a detached header's end) follows
-    }
-    text += line;
-    text += '\n';
-    line.clear();
-  }
-  text += line;
-  if (text.compare(0, 4, "NRRD") != 0)
-  {
-    throw InputError(path + ": not a NRRD file (it does not start with 'NRRD')");
-  }
-  return text;
-}
-
-std::map<std::string, std::string> ParseNrrdKeyValues(const std::string& headerText)
-{
-  std::map<std::string, std::string> values;
-  size_t start = 0;
-  while (start < headerText.size())
-  {
-    size_t end = headerText.find('\n', start);
-    if (end == std::string::npos)
-    {
-      end = headerText.size();
-    }
-    const std::string line = headerText.substr(start, end - start);
-    start = end + 1;
-    if (line.empty() || line[0] == '#')
-    {
-      continue;
-    }
-    const size_t separator = line.find(":=");
-    if (separator == std::string::npos || separator == 0)
-    {
-      continue; // a field ("sizes: ...") or a malformed line
-    }
-    values[Trim(line.substr(0, separator))] = Trim(line.substr(separator + 2));
-  }
-  return values;
-}
-
-std::vector<SegmentInfo> ParseSegments(const std::string& headerText, const std::string& sourceName)
-{
-  const std::map<std::string, std::string> values = ParseNrrdKeyValues(headerText);
   std::map<long long, SegmentInfo> segments;
-  for (const auto& entry : values)
+  for (const auto& headerField : headerFields)
   {
+    const std::pair<std::string, std::string> entry(Trim(headerField.first), Trim(headerField.second));
     const std::string& key = entry.first;
     if (key.compare(0, 7, "Segment") != 0)
     {

@@ -129,6 +129,17 @@ int main()
   const std::string badLayer = fctest::OutputFile("layer.seg.nrrd");
   WriteSegNrrd(badLayer, "Segment0_Name:=aorta\nSegment0_LabelValue:=3\nSegment0_Layer:=4\n", voxels);
   FC_CHECK_THROWS(fc::ReadBinaryLabelmap(badLayer, {}), fc::InputError); // layer absent
+  // NRRD escapes a backslash in a header value as two: a segment Slicer
+  // named "left\right" is written "left\\right" and chosen by its own name.
+  const std::string escaped = fctest::OutputFile("escaped.seg.nrrd");
+  WriteSegNrrd(escaped, "Segment0_Name:=noise\nSegment0_LabelValue:=1\n"
+                        "Segment1_Name:=left\\\\right\nSegment1_LabelValue:=3\n", voxels);
+  segment.SegmentName = "left\\right";
+  const fc::BinaryLabelmap unescaped = fc::ReadBinaryLabelmap(escaped, segment);
+  FC_CHECK(unescaped.Mask != nullptr);
+  FC_CHECK_NEAR(unescaped.Origin[1], 20, 1e-9);
+  segment.SegmentName = "left\\\\right";
+  FC_CHECK_THROWS(fc::ReadBinaryLabelmap(escaped, segment), fc::InputError); // the name as written is no segment
 
   // Two layers (overlapping segments): Slicer writes a 4-D NRRD whose first
   // axis is the layer list.

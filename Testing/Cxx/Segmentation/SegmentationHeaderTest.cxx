@@ -1,10 +1,37 @@
-// The .seg.nrrd header parser: segments by name, label value and layer;
-// malformed entries are errors, and no input makes it crash.
+// The segments of a .seg.nrrd header's fields: by name, label value and
+// layer; malformed entries are errors, and no fields make it crash. (The
+// fields themselves come from ITK's NRRD reader: LabelmapReaderTest.)
 #include "Errors.h"
 #include "SegmentationHeader.h"
 #include "TestingMacros.h"
 
 #include <random>
+
+namespace {
+
+// The "key:=value" lines of a header text, as the NRRD reader gives them.
+std::map<std::string, std::string> Fields(const std::string& header)
+{
+  std::map<std::string, std::string> fields;
+  size_t start = 0;
+  while (start < header.size())
+  {
+    size_t end = header.find('\n', start);
+    if (end == std::string::npos) end = header.size();
+    const std::string line = header.substr(start, end - start);
+    start = end + 1;
+    const size_t separator = line.find(":=");
+    if (separator != std::string::npos) fields[line.substr(0, separator)] = line.substr(separator + 2);
+  }
+  return fields;
+}
+
+std::vector<fc::SegmentInfo> ParseSegments(const std::string& header, const std::string& source)
+{
+  return fc::ParseSegments(Fields(header), source);
+}
+
+} // namespace
 
 int main()
 {
@@ -13,20 +40,19 @@ int main()
                              "Segment0_ID:=Segment_1\nSegment0_Name:=aorta\nSegment0_LabelValue:=1\nSegment0_Layer:=0\n"
                              "Segment1_ID:=Segment_2\nSegment1_Name:=left kidney \nSegment1_LabelValue:= 3\nSegment1_Layer:=1\n"
                              "Segmentation_MasterRepresentation:=Binary labelmap\n";
-  const std::vector<fc::SegmentInfo> segments = fc::ParseSegments(header, "test.seg.nrrd");
+  const std::vector<fc::SegmentInfo> segments = ParseSegments(header, "test.seg.nrrd");
   FC_CHECK(segments.size() == 2);
   FC_CHECK(segments[0].Name == "aorta" && segments[0].LabelValue == 1 && segments[0].Layer == 0);
   FC_CHECK(segments[1].Name == "left kidney" && segments[1].LabelValue == 3 && segments[1].Layer == 1);
   FC_CHECK(segments[1].Id == "Segment_2");
-  FC_CHECK(fc::ParseSegments("NRRD0004\ntype: float\n", "plain.nrrd").empty());
+  FC_CHECK(ParseSegments("NRRD0004\ntype: float\n", "plain.nrrd").empty());
   // A segment without a name is named by its ID.
-  FC_CHECK(fc::ParseSegments("NRRD0004\nSegment7_ID:=vessel\n", "x").front().Name == "vessel");
+  FC_CHECK(ParseSegments("NRRD0004\nSegment7_ID:=vessel\n", "x").front().Name == "vessel");
 
-  FC_CHECK_THROWS(fc::ParseSegments("NRRD0004\nSegment0_LabelValue:=one\n", "bad.seg.nrrd"), fc::InputError);
-  FC_CHECK_THROWS(fc::ParseSegments("NRRD0004\nSegment0_LabelValue:=0\n", "bad.seg.nrrd"), fc::InputError);
-  FC_CHECK_THROWS(fc::ParseSegments("NRRD0004\nSegment0_LabelValue:=99999999999999999999999\n", "bad.seg.nrrd"), fc::InputError);
-  FC_CHECK_THROWS(fc::ParseSegments("NRRD0004\nSegment0_Layer:=-1\n", "bad.seg.nrrd"), fc::InputError);
-  FC_CHECK_THROWS(fc::ReadNrrdHeaderText(fctest::OutputFile("absent.seg.nrrd")), fc::InputError);
+  FC_CHECK_THROWS(ParseSegments("NRRD0004\nSegment0_LabelValue:=one\n", "bad.seg.nrrd"), fc::InputError);
+  FC_CHECK_THROWS(ParseSegments("NRRD0004\nSegment0_LabelValue:=0\n", "bad.seg.nrrd"), fc::InputError);
+  FC_CHECK_THROWS(ParseSegments("NRRD0004\nSegment0_LabelValue:=99999999999999999999999\n", "bad.seg.nrrd"), fc::InputError);
+  FC_CHECK_THROWS(ParseSegments("NRRD0004\nSegment0_Layer:=-1\n", "bad.seg.nrrd"), fc::InputError);
 
   // Fuzz: random bytes, and the valid header with bytes flipped, cut or
   // repeated. Only InputError may come out.
@@ -66,11 +92,10 @@ int main()
     }
     try
     {
-      for (const fc::SegmentInfo& segment : fc::ParseSegments(text, "fuzz"))
+      for (const fc::SegmentInfo& segment : ParseSegments(text, "fuzz"))
       {
         FC_CHECK(segment.LabelValue >= 1 && segment.Layer >= 0 && !segment.Name.empty());
       }
-      fc::ParseNrrdKeyValues(text);
     }
     catch (const fc::InputError&)
     {
