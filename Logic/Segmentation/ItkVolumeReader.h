@@ -24,7 +24,7 @@ struct ItkVolume {
 ItkVolume ReadItkVolume(const std::string& path, int layer);
 
 // The text fields of an image's header as ITK reads them: for NRRD every
-// "key:=value" pair, NRRD's escapes (a backslash written twice, \\n for a
+// "key:=value" pair, NRRD's escapes (a backslash written twice, \n for a
 // line break) undone. Throws InputError naming path when no ITK IO reads it.
 std::map<std::string, std::string> ReadImageHeaderFields(const std::string& path);
 
