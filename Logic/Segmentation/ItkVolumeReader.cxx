@@ -50,20 +50,32 @@ void RegisterImageIOFactories()
   });
 }
 
-std::map<std::string, std::string> ReadImageHeaderFields(const std::string& path)
+namespace {
+
+// The IO that reads path, its header read. ITK's warnings would go to the
+// console; errors still come as exceptions.
+itk::ImageIOBase::Pointer OpenImage(const std::string& path)
 {
   itk::Object::GlobalWarningDisplayOff();
   RegisterImageIOFactories();
+  itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  if (!io)
+  {
+    throw InputError(path + ": not a readable image (NRRD, NIfTI or MetaImage)");
+  }
+  io->SetFileName(path);
+  io->ReadImageInformation();
+  return io;
+}
+
+} // namespace
+
+std::map<std::string, std::string> ReadImageHeaderFields(const std::string& path)
+{
   std::map<std::string, std::string> fields;
   try
   {
-    itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-    if (!io)
-    {
-      throw InputError(path + ": not a readable image (NRRD, NIfTI or MetaImage)");
-    }
-    io->SetFileName(path);
-    io->ReadImageInformation();
+    const itk::ImageIOBase::Pointer io = OpenImage(path);
     const itk::MetaDataDictionary& dictionary = io->GetMetaDataDictionary();
     for (const std::string& key : dictionary.GetKeys())
     {
@@ -85,18 +97,9 @@ ItkVolume ReadItkVolume(const std::string& path, int layer)
 {
   using ImageType = itk::VectorImage<float, 3>;
   ImageType::Pointer image;
-  // ITK's warnings would go to the console; errors still come as exceptions.
-  itk::Object::GlobalWarningDisplayOff();
-  RegisterImageIOFactories();
   try
   {
-    itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
-    if (!io)
-    {
-      throw InputError(path + ": not a readable image (NRRD, NIfTI or MetaImage)");
-    }
-    io->SetFileName(path);
-    io->ReadImageInformation();
+    itk::ImageIOBase::Pointer io = OpenImage(path);
     const unsigned int dimension = io->GetNumberOfDimensions();
     unsigned int spatial = 0;
     for (unsigned int d = 0; d < dimension; ++d)
