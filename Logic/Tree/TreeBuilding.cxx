@@ -33,6 +33,8 @@ void ValidateTreeParameters(const TreeParameters& p)
     "the junction back-off factor must be in [0, 10] radii, got " + std::to_string(p.JunctionBackoffFactor));
   require(std::isfinite(p.JunctionMergeFactor) && p.JunctionMergeFactor >= 0 && p.JunctionMergeFactor <= 10,
     "the junction merge factor must be in [0, 10] radii, got " + std::to_string(p.JunctionMergeFactor));
+  require(std::isfinite(p.CapPocketRadiusFactor) && p.CapPocketRadiusFactor >= 0 && p.CapPocketRadiusFactor <= 1,
+    "the cap pocket radius factor must be in [0, 1], got " + std::to_string(p.CapPocketRadiusFactor));
   require(std::isfinite(p.MinimumRadiusPerCellSize) && p.MinimumRadiusPerCellSize >= 0 && p.MinimumRadiusPerCellSize <= 2,
     "the minimum isobar radius must be in [0, 2] cell sizes, got " + std::to_string(p.MinimumRadiusPerCellSize));
   require(p.SmoothingIterations >= 0 && p.SmoothingIterations <= 100,
@@ -107,6 +109,19 @@ const Boundary* FindInlet(const BoundaryList& boundaries)
   return nullptr;
 }
 
+// A piece next to a cap and much narrower than it (TreeParameters::CapPocketRadiusFactor).
+bool IsCapPocket(const Eigen::Vector3d& center, double radius, const BoundaryList& boundaries, double factor)
+{
+  for (const Boundary& b : boundaries)
+  {
+    if ((center - b.Center).norm() < 2 * b.Radius && radius < factor * b.Radius)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace
 
 CenterlineTree BuildIsobarTree(const IsobarSet& isobars, const BoundaryList& boundaries,
@@ -125,8 +140,13 @@ CenterlineTree BuildIsobarTree(const IsobarSet& isobars, const BoundaryList& bou
     {
       continue;
     }
+    const Eigen::Vector3d center = isobars.Center(static_cast<int>(p), parameters.Center);
+    if (IsCapPocket(center, piece.EquivalentRadius, boundaries, parameters.CapPocketRadiusFactor))
+    {
+      continue;
+    }
     CenterlineTreeNode node;
-    node.Position = isobars.Center(static_cast<int>(p), parameters.Center);
+    node.Position = center;
     node.Pressure = piece.Pressure;
     node.Radius = piece.EquivalentRadius;
     node.Piece = static_cast<int>(p);

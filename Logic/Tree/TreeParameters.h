@@ -44,6 +44,16 @@ struct TreeParameters {
   // Measured: such patches 0.41-0.55, true cross-sections 2.1 or more (the
   // phantoms at 4 cells across, the aorta 3.1). 0 keeps every piece.
   double MinimumRadiusPerCellSize = 1.0;
+  // Pieces centred within two cap radii of an inlet or outlet cap and
+  // narrower than CapPocketRadiusFactor x that cap's radius are no
+  // cross-sections either. Next to a cap cut obliquely across the vessel the
+  // isobars meet the cap and are dropped (IsobarPiece::CrossSection); on a
+  // rough wall what is left there are patches in the pockets between bumps,
+  // in the corner the cap makes with the wall, which the tree followed: a
+  // 70 % stenosis on a grid at 45 degrees with noise of 7 % of R, its path
+  // 0.8 R off the axis over the last two radii (max 83 % of R; 7.9 % without
+  // them, PipelineFlatEndsTest stenosis 0.05 45 0.07). 0 keeps them.
+  double CapPocketRadiusFactor = 0.5;
   // The last pieces of a parent before a split bend toward both daughters
   // and span the start of each: their centers lie toward the flow divider.
   // Walking up from each split, a node closer than JunctionBackoffFactor x

@@ -128,6 +128,50 @@ int TestCenterlineTree()
   fc::CenterlineTree pruned = fc::BuildCenterlineTree(spurious, y.Mesh.Boundaries, highest, mean, treeParameters);
   FC_CHECK(fc::SplitIntoBranches(pruned).size() == 3);
 
+  // Beside a cap cut obliquely the isobars that meet the cap are dropped
+  // (IsobarPiece::CrossSection), and on a rough wall small patches in the
+  // corner between cap and wall remain: simulated on outlet 1, whose last 1.5
+  // cap radii of pieces are replaced by patches 0.15 cap radii wide,
+  // 0.7 R toward the wall. They are no cross-sections (CapPocketRadiusFactor):
+  // the path runs straight to the cap centre; kept, the path follows them.
+  {
+    const fc::Boundary& outlet = y.Mesh.Boundaries[1];
+    fc::IsobarSet pockets = isobars;
+    const Eigen::Vector3d aside = (outlet.Normal.unitOrthogonal()).normalized();
+    std::vector<fc::IsobarPiece> added;
+    for (fc::IsobarPiece& piece : pockets.Pieces)
+    {
+      if ((piece.ProjectedCentroid - outlet.Center).norm() >= 1.5 * outlet.Radius || piece.Level == 0) continue;
+      piece.CrossSection = false;
+      fc::IsobarPiece patch = piece;
+      patch.CrossSection = true;
+      patch.EquivalentRadius = 0.15 * outlet.Radius;
+      patch.Area = M_PI * patch.EquivalentRadius * patch.EquivalentRadius;
+      patch.CellSize = 0.1 * patch.EquivalentRadius;
+      patch.AreaCentroid = patch.ProjectedCentroid = patch.MeanTriangleCenter =
+        piece.ProjectedCentroid + 0.7 * y.Radius * aside;
+      added.push_back(patch);
+    }
+    FC_CHECK(added.size() >= 2);
+    pockets.Pieces.insert(pockets.Pieces.end(), added.begin(), added.end());
+    auto farthest = [&](const fc::TreeParameters& p) {
+      const fc::CenterlineTree t = fc::BuildCenterlineTree(pockets, y.Mesh.Boundaries, highest, mean, p);
+      double worst = 0;
+      for (const fc::CenterlineTreeNode& node : t.Nodes)
+      {
+        if ((node.Position - outlet.Center).norm() < 2 * outlet.Radius) worst = std::max(worst, y.AxisDistance(node.Position));
+      }
+      return worst;
+    };
+    fc::TreeParameters keep = treeParameters;
+    keep.CapPocketRadiusFactor = 0;
+    const double dropped = farthest(treeParameters), kept = farthest(keep);
+    std::printf("patches beside an outlet cap: nodes within 2 cap radii %.3f R off the axis (%.3f R when kept)\n",
+      dropped / y.Radius, kept / y.Radius);
+    FC_CHECK(dropped < 0.1 * y.Radius);
+    FC_CHECK(kept > 0.5 * y.Radius);
+  }
+
   // Errors: an outlet no branch reaches, named with its position.
   fc::TetMesh moved = y.Mesh;
   moved.Boundaries[2].Center = Eigen::Vector3d(40, 0, 0);
@@ -148,6 +192,9 @@ int TestCenterlineTree()
   FC_CHECK_THROWS(fc::ExtractCenterline(y.Mesh, y.Pressure, bad), fc::InputError);
   bad = fc::CenterlineParameters();
   bad.Tree.ThinningAngleDegrees = 200;
+  FC_CHECK_THROWS(fc::ExtractCenterline(y.Mesh, y.Pressure, bad), fc::InputError);
+  bad = fc::CenterlineParameters();
+  bad.Tree.CapPocketRadiusFactor = 1.5;
   FC_CHECK_THROWS(fc::ExtractCenterline(y.Mesh, y.Pressure, bad), fc::InputError);
   bad = fc::CenterlineParameters();
   bad.NumberOfLevels = 1;
