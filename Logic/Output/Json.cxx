@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace fc {
@@ -122,8 +123,8 @@ JsonValue& JsonValue::Set(const std::string& key, JsonValue value)
 
 class JsonParser {
 public:
-  JsonParser(const std::string& text, const std::string& sourceName, int maximumDepth)
-    : Text(text), Source(sourceName), MaximumDepth(maximumDepth) {}
+  JsonParser(const std::string& text, const std::string& sourceName, int maximumDepth, JsonNonFinite nonFinite)
+    : Text(text), Source(sourceName), MaximumDepth(maximumDepth), NonFinite(nonFinite) {}
 
   JsonValue ParseDocument()
   {
@@ -150,6 +151,7 @@ private:
   const std::string& Text;
   const std::string& Source;
   const int MaximumDepth;
+  const JsonNonFinite NonFinite;
   size_t Position = 0;
 
   bool AtEnd() const { return this->Position >= this->Text.size(); }
@@ -230,6 +232,21 @@ private:
       default: break;
     }
     const unsigned char c = this->Peek();
+    if (this->NonFinite == JsonNonFinite::Accept)
+    {
+      if (c == 'N')
+      {
+        this->ParseLiteral("NaN");
+        return JsonValue(std::numeric_limits<double>::quiet_NaN());
+      }
+      const bool negative = c == '-' && this->Position + 1 < this->Text.size() && this->Text[this->Position + 1] == 'I';
+      if (c == 'I' || negative)
+      {
+        this->Position += negative ? 1 : 0;
+        this->ParseLiteral("Infinity");
+        return JsonValue(negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity());
+      }
+    }
     if (c == '-' || (c >= '0' && c <= '9'))
     {
       return this->ParseNumber();
@@ -575,13 +592,13 @@ private:
   }
 };
 
-JsonValue ParseJson(const std::string& text, const std::string& sourceName, int maximumDepth)
+JsonValue ParseJson(const std::string& text, const std::string& sourceName, int maximumDepth, JsonNonFinite nonFinite)
 {
-  JsonParser parser(text, sourceName, maximumDepth);
+  JsonParser parser(text, sourceName, maximumDepth, nonFinite);
   return parser.ParseDocument();
 }
 
-JsonValue ReadJsonFile(const std::string& path, int maximumDepth)
+JsonValue ReadJsonFile(const std::string& path, int maximumDepth, JsonNonFinite nonFinite)
 {
   std::ifstream file(path, std::ios::binary);
   if (!file)
@@ -594,7 +611,7 @@ JsonValue ReadJsonFile(const std::string& path, int maximumDepth)
   {
     throw InputError(path + ": could not be read");
   }
-  return ParseJson(content.str(), path, maximumDepth);
+  return ParseJson(content.str(), path, maximumDepth, nonFinite);
 }
 
 // ---------------------------------------------------------------- writer

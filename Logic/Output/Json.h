@@ -1,7 +1,7 @@
 #pragma once
 // A small JSON value with a strict RFC 8259 parser and a writer, for the
 // Markups files and tree.json. The parser accepts exactly JSON: no comments,
-// no trailing commas, no NaN, no leading zeros, valid UTF-8 and escapes,
+// no trailing commas, no NaN (unless asked, as Slicer writes it), no leading zeros, valid UTF-8 and escapes,
 // unique object keys, and a nesting depth limit; every error is an
 // fc::InputError "source:line:column: what is wrong". It never crashes on
 // any input (it is fuzzed).
@@ -72,11 +72,19 @@ private:
 // the recursive parser and writer cannot exhaust the stack.
 constexpr int DefaultJsonMaximumDepth = 256;
 
+// Whether NaN, Infinity and -Infinity are read as numbers. JSON has none,
+// but Slicer writes them in .mrk.json (RapidJSON's NaN/Inf flags: a
+// measurement without a value is "value": NaN), and a file Slicer wrote must
+// load: its readers accept them, and the values are checked where they are
+// used (an endpoint must be finite).
+enum class JsonNonFinite { Reject, Accept };
+
 // sourceName names the text in error messages (a file name).
 JsonValue ParseJson(const std::string& text, const std::string& sourceName = "JSON text",
-  int maximumDepth = DefaultJsonMaximumDepth);
+  int maximumDepth = DefaultJsonMaximumDepth, JsonNonFinite nonFinite = JsonNonFinite::Reject);
 // Reads and parses a file; InputError names the file when it cannot be read.
-JsonValue ReadJsonFile(const std::string& path, int maximumDepth = DefaultJsonMaximumDepth);
+JsonValue ReadJsonFile(const std::string& path, int maximumDepth = DefaultJsonMaximumDepth,
+  JsonNonFinite nonFinite = JsonNonFinite::Reject);
 
 // indent < 0: one line, no spaces. Otherwise pretty-printed with that many
 // spaces per level; arrays holding only numbers, booleans or null stay on one line.

@@ -415,7 +415,8 @@ std::vector<MarkupsControlPoint> ParsePointListMarkups(const JsonValue& document
 std::vector<MarkupsControlPoint> ReadPointListMarkups(const std::string& path)
 {
   const bool fcsv = path.size() >= 5 && (path.compare(path.size() - 5, 5, ".fcsv") == 0 || path.compare(path.size() - 5, 5, ".FCSV") == 0);
-  return fcsv ? ReadPointListFcsv(path) : ParsePointListMarkups(ReadJsonFile(path), path);
+  return fcsv ? ReadPointListFcsv(path)
+              : ParsePointListMarkups(ReadJsonFile(path, DefaultJsonMaximumDepth, JsonNonFinite::Accept), path);
 }
 
 } // namespace fc

@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   const std::string text(reinterpret_cast<const char*>(data), size);
   try
   {
-    const fc::JsonValue document = fc::ParseJson(text, "fuzz.mrk.json");
+    const fc::JsonValue document =
+      fc::ParseJson(text, "fuzz.mrk.json", fc::DefaultJsonMaximumDepth, fc::JsonNonFinite::Accept); // as the reader does
     for (const fc::MarkupsControlPoint& point : fc::ParsePointListMarkups(document, "fuzz.mrk.json"))
     {
       if (!point.Position.allFinite())

@@ -103,6 +103,15 @@ int main()
     FC_CHECK(fc::FormatJsonNumber(3.0) == "3.0" && fc::FormatJsonNumber(3.0, true) == "3");
     FC_CHECK(fc::FormatJsonNumber(0.1) == "0.1");
     FC_CHECK(fc::FormatJsonNumber(std::numeric_limits<double>::quiet_NaN()) == "null");
+    // What Slicer writes, when asked for: NaN, Infinity, -Infinity as numbers.
+    const fc::JsonValue slicer = fc::ParseJson("[NaN, Infinity, -Infinity, -1]", "slicer", fc::DefaultJsonMaximumDepth,
+      fc::JsonNonFinite::Accept);
+    FC_CHECK(std::isnan(slicer.AsArray()[0].AsNumber()));
+    FC_CHECK(slicer.AsArray()[1].AsNumber() == std::numeric_limits<double>::infinity());
+    FC_CHECK(slicer.AsArray()[2].AsNumber() == -std::numeric_limits<double>::infinity());
+    FC_CHECK(slicer.AsArray()[3].AsNumber() == -1);
+    FC_CHECK_THROWS(fc::ParseJson("[NaN]", "strict"), fc::InputError);
+    FC_CHECK_THROWS(fc::ParseJson("[-Inf]", "slicer", fc::DefaultJsonMaximumDepth, fc::JsonNonFinite::Accept), fc::InputError);
     FC_CHECK(fc::FormatJsonNumber(std::numeric_limits<double>::infinity()) == "null");
     FC_CHECK(fc::ParseJson(fc::FormatJsonNumber(1e300)).AsNumber() == 1e300);
     FC_CHECK(fc::ParseJson(fc::FormatJsonNumber(5e-324)).AsNumber() == 5e-324);

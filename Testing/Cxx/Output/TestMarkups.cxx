@@ -122,6 +122,17 @@ int main()
     WriteText(lps, PointList(", \"coordinateUnits\": [\"um\", \"UCUM\", \"micrometer\"]", "{\"position\": [1000, -2000, 500]}"));
     const std::vector<fc::MarkupsControlPoint> q = fc::ReadPointListMarkups(lps);
     FC_CHECK(q.size() == 1 && (q[0].Position - Eigen::Vector3d(1, -2, 0.5)).norm() < 1e-12);
+    // Slicer writes NaN and Infinity where a value is undefined (a measurement
+    // without a value, an unplaced point): such a file loads, and its points
+    // are the defined ones.
+    const std::string slicer = folder + "/slicer-nan.mrk.json";
+    WriteText(slicer, "{\"markups\": [{\"type\": \"Fiducial\", \"coordinateSystem\": \"LPS\", \"controlPoints\": ["
+      "{\"position\": [1, 2, 3], \"orientation\": [NaN, 0, 0, 0, 1, 0, 0, 0, 1]},"
+      "{\"position\": [NaN, NaN, NaN], \"positionStatus\": \"undefined\"}],"
+      "\"measurements\": [{\"name\": \"length\", \"value\": NaN}, {\"name\": \"x\", \"value\": -Infinity},"
+      "{\"name\": \"y\", \"value\": Infinity}]}]}");
+    const std::vector<fc::MarkupsControlPoint> n = fc::ReadPointListMarkups(slicer);
+    FC_CHECK(n.size() == 1 && n[0].Position == Eigen::Vector3d(1, 2, 3));
   }
   // Reader errors name the file and the member.
   {
@@ -134,6 +145,9 @@ int main()
       { "{\"markups\": [{\"type\": \"Fiducial\", \"coordinateUnits\": \"cm\"}]}", "coordinateUnits" },
       { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, 2]}]}]}", "position" },
       { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, 2, \"3\"]}]}]}", "position" },
+      { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, NaN, 3]}]}]}", "finite" },
+      { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, -Infinity, 3]}]}]}", "finite" },
+      { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, Nan, 3]}]}]}", "NaN" },
       { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, 2, 3], \"selected\": 1}]}]}", "selected" },
       { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": {}}]}", "controlPoints" },
       { "{\"markups\": [{\"type\": \"Fiducial\", \"controlPoints\": [{\"position\": [1, 2, 3], \"positionStatus\": \"maybe\"}]}]}", "positionStatus" },
