@@ -69,7 +69,6 @@ std::string Lower(std::string text)
   return text;
 }
 
-
 std::vector<std::string> Split(const std::string& text, char separator)
 {
   std::vector<std::string> parts;

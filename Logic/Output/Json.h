@@ -1,10 +1,10 @@
 #pragma once
 // A small JSON value with a strict RFC 8259 parser and a writer, for the
 // Markups files and tree.json. The parser accepts exactly JSON: no comments,
-// no trailing commas, no NaN (unless asked, as Slicer writes it), no leading zeros, valid UTF-8 and escapes,
-// unique object keys, and a nesting depth limit; every error is an
-// fc::InputError "source:line:column: what is wrong". It never crashes on
-// any input (it is fuzzed).
+// no trailing commas, no NaN (unless asked: Slicer writes it), no leading
+// zeros, valid UTF-8 and escapes, unique object keys, and a nesting depth
+// limit; every error is an fc::InputError "source:line:column: what is
+// wrong". It never crashes on any input (it is fuzzed).
 #include <cstddef>
 #include <string>
 #include <utility>

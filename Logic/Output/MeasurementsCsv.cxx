@@ -9,6 +9,8 @@
 #include <vtkStringArray.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace fc {
 
@@ -26,26 +28,27 @@ std::string Cell(vtkAbstractArray* column, vtkIdType row)
     const double value = doubles->GetValue(row);
     return std::isfinite(value) ? FormatJsonNumber(value, true) : std::string();
   }
-  return CsvField(column->GetVariantValue(row).ToString());
+  return column->GetVariantValue(row).ToString();
 }
 } // namespace
 
 std::string FormatMeasurementsCsv(const CenterlineMeasurements& measurements)
 {
   vtkSmartPointer<vtkTable> table = BuildMeasurementsTable(measurements);
-  std::string csv;
+  std::vector<std::string> fields;
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
   {
-    csv += (c ? "," : "") + CsvField(table->GetColumnName(c));
+    fields.push_back(table->GetColumnName(c));
   }
-  csv += "\n";
+  std::string csv = CsvRow(fields);
   for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
   {
+    fields.clear();
     for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
     {
-      csv += (c ? "," : "") + Cell(table->GetColumn(c), r);
+      fields.push_back(Cell(table->GetColumn(c), r));
     }
-    csv += "\n";
+    csv += CsvRow(fields);
   }
   return csv;
 }

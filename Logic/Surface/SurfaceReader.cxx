@@ -188,15 +188,21 @@ vtkSmartPointer<vtkPolyData> RemoveDegenerateTriangles(vtkPolyData* input)
   vtkIdType npts;
   const vtkIdType* pts;
   vtkCellArray* polys = input->GetPolys();
-  // Net orientation of each set of corners: +1 per even copy, -1 per odd.
+  // Per cell its corners' key and orientation (0: degenerate, dropped), and
+  // per key the net orientation of its copies: +1 per even copy, -1 per odd.
+  std::vector<FaceKey> keys;
+  std::vector<signed char> signs;
+  keys.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
+  signs.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
   std::unordered_map<FaceKey, int, FaceKeyHash> orientation;
   polys->InitTraversal();
   while (polys->GetNextCell(npts, pts))
   {
-    if (IsDegenerate(input, npts, pts)) continue;
-    const FaceKey key =
-      SortedFaceKey(static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]));
-    orientation[key] += IsEvenPermutation(pts[0], pts[1], pts[2]) ? 1 : -1;
+    const bool degenerate = IsDegenerate(input, npts, pts);
+    keys.push_back(degenerate ? FaceKey{ 0, 0, 0 }
+                              : SortedFaceKey(static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2])));
+    signs.push_back(degenerate ? 0 : IsEvenPermutation(pts[0], pts[1], pts[2]) ? 1 : -1);
+    if (!degenerate) orientation[keys.back()] += signs.back();
   }
 
   vtkNew<vtkIdList> keptCells;
@@ -207,11 +213,9 @@ vtkSmartPointer<vtkPolyData> RemoveDegenerateTriangles(vtkPolyData* input)
   polys->InitTraversal();
   for (vtkIdType cellId = 0; polys->GetNextCell(npts, pts); ++cellId)
   {
-    if (IsDegenerate(input, npts, pts)) continue;
-    const FaceKey key =
-      SortedFaceKey(static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]));
-    int& net = orientation[key];
-    const int sign = IsEvenPermutation(pts[0], pts[1], pts[2]) ? 1 : -1;
+    const int sign = signs[static_cast<size_t>(cellId)];
+    if (sign == 0) continue;
+    int& net = orientation[keys[static_cast<size_t>(cellId)]];
     if (net * sign <= 0) continue; // cancelled, already kept, or facing the other way
     net = 0;
     vtkIdType ids[3];
