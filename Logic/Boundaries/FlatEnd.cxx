@@ -248,7 +248,15 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
     {
       reach = std::max(reach, (mesh.Points[v] - face.Center).norm());
     }
-    if (reach <= 2.0 * face.Radius)
+    // The face at p, not another end within the search radius (the far end
+    // of a short decimated vessel whose triangles all reach p).
+    double distance = std::numeric_limits<double>::infinity();
+    for (int t : face.Triangles)
+    {
+      const auto& tri = mesh.Triangles[t];
+      distance = std::min(distance, (ClosestPointOnTriangle(p, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - p).norm());
+    }
+    if (reach <= 2.0 * face.Radius && distance <= face.Radius)
     {
       end = face;
     }
@@ -275,18 +283,27 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
     {
       reach = std::max(reach, (mesh.Points[v] - end.Center).norm());
     }
+    // Distances to the triangle, not its centroid: the wall of a decimated
+    // vessel is long slivers running from the rim far along the vessel.
     double turn = 0, area = 0;
     for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
     {
-      const Eigen::Vector3d c = Centroid(mesh, t);
-      if (inFace[t] || (c - end.Center).norm() > reach + ring)
+      if (inFace[t])
+      {
+        continue;
+      }
+      const auto& tri = mesh.Triangles[t];
+      auto distanceTo = [&](const Eigen::Vector3d& q) {
+        return (ClosestPointOnTriangle(q, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - q).norm();
+      };
+      if (distanceTo(end.Center) > reach + ring)
       {
         continue;
       }
       double nearest = std::numeric_limits<double>::infinity();
       for (int v : end.Rim)
       {
-        nearest = std::min(nearest, (mesh.Points[v] - c).norm());
+        nearest = std::min(nearest, distanceTo(mesh.Points[v]));
       }
       if (nearest > ring)
       {

@@ -34,8 +34,8 @@ target_include_directories(WallHolesTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../
 flowcenterline_add_test(PreparedSurfaceTest SOURCES PreparedSurfaceTest.cxx
   LIBRARIES ${libraries} FlowCenterlinePhantoms FlowCenterlineMesh VTK::FiltersSources)
 flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
-  LIBRARIES ${libraries} FlowCenterlinePhantoms ARGS crossing)
-foreach(part flat ragged)
+  LIBRARIES ${libraries} FlowCenterlinePhantoms VTK::FiltersCore ARGS crossing)
+foreach(part flat ragged decimated)
   add_test(NAME FlatAndRaggedEndsTest_${part} COMMAND FlatAndRaggedEndsTest ${part})
   set_tests_properties(FlatAndRaggedEndsTest_${part} PROPERTIES TIMEOUT 300)
 endforeach()

@@ -9,6 +9,10 @@
 //  - Open surfaces with tilted, warped and saw-tooth rims: every cap is
 //    planar and crosses no wall triangle; a planar (tilted) rim is capped as
 //    it is, a warped one trimmed back less than one radius.
+//  - Decimated flat-ended vessels (a tube, a trunk with side branches), and a
+//    tube whose wall is one ring of slivers 20 radii long between finely
+//    triangulated end faces: every flat end is kept as the cap, nothing cut
+//    away.
 //  - CapCrossesWall itself on two triangles that cross and two that do not.
 #include "BoundaryCutter.h"
 #include "BranchingPhantoms.h"
@@ -20,6 +24,7 @@
 #include "VesselEnds.h"
 
 #include <vtkCellData.h>
+#include <vtkQuadricDecimation.h>
 
 #include <cstring>
 #include <functional>
@@ -157,6 +162,134 @@ int CapCrossing()
   return EXIT_SUCCESS;
 }
 
+// A flat-ended phantom decimated to a few triangles per end, as a model
+// exported from a planning tool or decimated in Slicer often is.
+int DecimatedFlatEnds(const std::string& shape, vtkIdType triangles)
+{
+  std::vector<fc::BranchSegment> segments;
+  if (shape == "tube")
+  {
+    segments.push_back({ Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 20), 1.0 });
+  }
+  else
+  {
+    // A trunk with side branches at right angles; the first one near the inlet.
+    for (int i = 0; i < 4; ++i)
+      segments.push_back({ Eigen::Vector3d(0, 0, 10.0 * i), Eigen::Vector3d(0, 0, 10.0 * (i + 1)), 2.0 });
+    for (int i = 0; i < 3; ++i)
+    {
+      const double azimuth = i * 137.5 * M_PI / 180;
+      const Eigen::Vector3d start(0, 0, 10.0 * (i + 1));
+      segments.push_back({ start, start + 12 * Eigen::Vector3d(std::cos(azimuth), std::sin(azimuth), 0), 1.0 });
+    }
+  }
+  const fc::Phantom vessel = fc::MakeBranchingPhantom(shape, segments, 0.3, 32);
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputData(vessel.ClosedSurface);
+  decimate->SetTargetReduction(1.0 - double(triangles) / vessel.ClosedSurface->GetNumberOfPolys());
+  decimate->VolumePreservationOn();
+  decimate->Update();
+  vtkPolyData* surface = decimate->GetOutput();
+  const fc::CappedSurface capped = fc::CutAndCapBoundaries(surface, vessel.Endpoints);
+  const fc::TriangleMesh mesh = fc::TriangleMesh::FromPolyData(capped.Surface);
+  const fc::TriangleMesh input = fc::TriangleMesh::FromPolyData(surface);
+  const double volumeChange = std::fabs(mesh.SignedVolume() - std::fabs(input.SignedVolume())) / std::fabs(input.SignedVolume());
+  std::printf("decimated %s, %lld triangles: volume %.4f -> %.4f, change %.4f %%\n", shape.c_str(),
+    static_cast<long long>(surface->GetNumberOfPolys()), std::fabs(input.SignedVolume()), mesh.SignedVolume(), 100 * volumeChange);
+  FC_CHECK(volumeChange < 1e-3);
+  for (size_t k = 0; k < vessel.Endpoints.size(); ++k)
+  {
+    const fc::Boundary& b = capped.Boundaries[k];
+    // The end's own plane: normal along the segment that ends there.
+    Eigen::Vector3d axis = (segments[0].Start - segments[0].End).normalized();
+    double R = segments[0].Radius;
+    for (const fc::BranchSegment& segment : segments)
+    {
+      if (k > 0 && (segment.End - vessel.Endpoints[k]).norm() < 1e-9)
+      {
+        axis = (segment.End - segment.Start).normalized();
+        R = segment.Radius;
+      }
+    }
+    const double off = CapDistanceFromPlane(mesh, b.Id, vessel.Endpoints[k], axis);
+    std::printf("  %s: cap %.2e R off the end plane, centre %.3f R from the axis end\n", b.Name.c_str(), off / R,
+      (b.Center - vessel.Endpoints[k]).norm() / R);
+    FC_CHECK(off <= 1e-3 * R);
+    FC_CHECK((b.Center - vessel.Endpoints[k]).norm() <= 0.25 * R);
+  }
+  return EXIT_SUCCESS;
+}
+
+// A tube of radius 1 and the given length whose wall is a single ring of
+// slivers from end to end, and whose flat ends are fine polar grids: what a
+// decimator leaves of a straight vessel whose caps it kept.
+int SliverWallTube(double length)
+{
+  const int sides = 32, rings = 10;
+  fc::TriangleMesh mesh;
+  std::vector<std::vector<int>> ring(2, std::vector<int>(sides));
+  for (int end = 0; end < 2; ++end)
+    for (int i = 0; i < sides; ++i)
+    {
+      ring[end][i] = static_cast<int>(mesh.Points.size());
+      mesh.Points.emplace_back(std::cos(2 * M_PI * i / sides), std::sin(2 * M_PI * i / sides), end * length);
+    }
+  for (int i = 0; i < sides; ++i)
+  {
+    const int j = (i + 1) % sides;
+    mesh.Triangles.push_back({ ring[0][i], ring[0][j], ring[1][j] });
+    mesh.Triangles.push_back({ ring[0][i], ring[1][j], ring[1][i] });
+  }
+  for (int end = 0; end < 2; ++end)
+  {
+    // Concentric rings inward from the rim, then the centre.
+    std::vector<int> outer = ring[end];
+    for (int k = rings - 1; k >= 0; --k)
+    {
+      std::vector<int> inner(sides);
+      const double r = static_cast<double>(k) / rings;
+      for (int i = 0; i < sides; ++i)
+      {
+        inner[i] = static_cast<int>(mesh.Points.size());
+        mesh.Points.emplace_back(r * std::cos(2 * M_PI * (i + 0.5 * (k % 2)) / sides),
+          r * std::sin(2 * M_PI * (i + 0.5 * (k % 2)) / sides), end * length);
+        if (k == 0) break;
+      }
+      for (int i = 0; i < sides; ++i)
+      {
+        const int j = (i + 1) % sides;
+        std::array<int, 3> a = { outer[i], k == 0 ? inner[0] : inner[i], outer[j] };
+        if (end == 1) std::swap(a[1], a[2]);
+        mesh.Triangles.push_back(a);
+        if (k > 0)
+        {
+          std::array<int, 3> b = { outer[j], inner[i], inner[j] };
+          if (end == 1) std::swap(b[1], b[2]);
+          mesh.Triangles.push_back(b);
+        }
+      }
+      outer = inner;
+      if (k == 0) break;
+    }
+  }
+  mesh.Labels.assign(mesh.Triangles.size(), fc::WallId);
+  if (mesh.SignedVolume() < 0) mesh.Flip();
+  vtkSmartPointer<vtkPolyData> surface = mesh.ToPolyData();
+  const std::vector<Eigen::Vector3d> endpoints = { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, length) };
+  const fc::CappedSurface capped = fc::CutAndCapBoundaries(surface, endpoints);
+  const fc::TriangleMesh result = fc::TriangleMesh::FromPolyData(capped.Surface);
+  const double volumeChange = std::fabs(result.SignedVolume() - mesh.SignedVolume()) / mesh.SignedVolume();
+  std::printf("tube of slivers %.0f R long, %d triangles: volume change %.4f %%\n", length, mesh.NumberOfTriangles(),
+    100 * volumeChange);
+  FC_CHECK(volumeChange < 1e-3);
+  for (size_t k = 0; k < 2; ++k)
+  {
+    const double off = CapDistanceFromPlane(result, capped.Boundaries[k].Id, endpoints[k], Eigen::Vector3d::UnitZ());
+    FC_CHECK(off <= 1e-3);
+  }
+  return EXIT_SUCCESS;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -189,6 +322,18 @@ int main(int argc, char* argv[])
         s |= RaggedRims("torus", rim, 0);
         s |= RaggedRims("y", rim, 45);
       }
+      return s;
+    });
+    run("decimated", [] {
+      int s = EXIT_SUCCESS;
+      s |= DecimatedFlatEnds("tube", 200);
+      s |= DecimatedFlatEnds("tube", 60);
+      s |= DecimatedFlatEnds("tree", 1500);
+      s |= DecimatedFlatEnds("tree", 600);
+      s |= DecimatedFlatEnds("tree", 300);
+      s |= DecimatedFlatEnds("tree", 200);
+      s |= DecimatedFlatEnds("tube", 30);
+      s |= SliverWallTube(20);
       return s;
     });
     run("crossing", CapCrossing);
