@@ -256,6 +256,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     }
   }
 
+  std::vector<double> tetrahedronSizes;
   for (int p = 0; p < numberOfPieces; ++p)
   {
     IsobarPiece& piece = result.Pieces[p];
@@ -265,14 +266,18 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     // sum of center x areaVector^T: times the normal, once known, the
     // triangles' centers weighted by their area projected on it.
     Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
-    double area = 0, edges = 0;
+    double area = 0;
+    std::vector<double>& cellSizes = tetrahedronSizes;
+    cellSizes.clear();
     for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
     {
       const auto& tet = mesh.Tetrahedra[result.TriangleTetrahedron[i]];
+      double edges = 0;
       for (int m = 0; m < 4; ++m)
       {
         for (int k = m + 1; k < 4; ++k) edges += (mesh.Points[tet[m]] - mesh.Points[tet[k]]).norm();
       }
+      cellSizes.push_back(edges / 6.0);
       const auto& triangle = result.Triangles[i];
       const Eigen::Vector3d& a = result.Points[triangle[0]];
       const Eigen::Vector3d& b = result.Points[triangle[1]];
@@ -288,7 +293,14 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     }
     piece.Area = area;
     piece.EquivalentRadius = std::sqrt(area / M_PI);
-    piece.CellSize = edges / (6.0 * std::max(1, piece.NumberOfTriangles));
+    // The median, not the mean: on a wall of long slivers (a decimated
+    // surface) a few long tetrahedra along it would make every cross-section
+    // look narrower than a cell.
+    if (!cellSizes.empty())
+    {
+      std::nth_element(cellSizes.begin(), cellSizes.begin() + cellSizes.size() / 2, cellSizes.end());
+      piece.CellSize = cellSizes[cellSizes.size() / 2];
+    }
     piece.MeanTriangleCenter = plain / std::max(1, piece.NumberOfTriangles);
     piece.AreaCentroid = area > 0 ? Eigen::Vector3d(weighted / area) : piece.MeanTriangleCenter;
     const double normalLength = normal.norm();

@@ -38,10 +38,11 @@ struct TreeParameters {
   // around pressure bumps next to the wall) are no cross-sections either.
   bool IgnoreNonCrossSections = true;
   // Pieces whose equivalent radius is below this factor x their CellSize
-  // (the mean edge of the tetrahedra they cut) are no cross-sections either:
+  // (the median of the mean edges of the tetrahedra they cut) are no cross-sections either:
   // next to a rough wall the pressure leaves patches a few cells wide in the
   // pockets between bumps, which would link into the tree as a branch's end.
-  // Measured: such patches 0.41-0.55, true cross-sections 2.1 or more (the
+  // Measured with the mean over the tetrahedra, before the median replaced
+  // it: such patches 0.41-0.55, true cross-sections 2.1 or more (the
   // phantoms at 4 cells across, the aorta 3.1). 0 keeps every piece.
   double MinimumRadiusPerCellSize = 1.0;
   // Pieces centred within two cap radii of an inlet or outlet cap and

@@ -23,12 +23,12 @@ flowcenterline_add_test(PipelineAortaTest SOURCES PipelineAortaTest.cxx LIBRARIE
 flowcenterline_add_test(PipelineTablesTest SOURCES PipelineTablesTest.cxx LIBRARIES FlowCenterlinePipeline)
 
 # Issue 13 (items 3, 4): ModelFaceID models with several wall faces, labelmaps
-# and surfaces that fall into pieces or have holes in the wall, each with no extra flags.
-foreach(input modelfaces-one-wall modelfaces-walls modelfaces-walls-given surface-strays wall-holes
+# surfaces that fall into pieces or have holes in the wall, and hard-decimated models, each with no extra flags.
+foreach(input modelfaces-one-wall modelfaces-walls modelfaces-walls-given surface-strays wall-holes decimated
     labelmap-specks labelmap-diagonal labelmap-bridges threshold-noise)
   set(name PipelineInputsTest_${input})
   if(input STREQUAL modelfaces-one-wall)
-    flowcenterline_add_test(${name} SOURCES PipelineInputsTest.cxx LIBRARIES FlowCenterlinePipeline VTK::FiltersSources ARGS ${input})
+    flowcenterline_add_test(${name} SOURCES PipelineInputsTest.cxx LIBRARIES FlowCenterlinePipeline VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling ARGS ${input})
     set(inputsTarget ${name})
   else()
     add_test(NAME ${name} COMMAND ${inputsTarget} ${input})

@@ -2,7 +2,8 @@
 // with no extra flags. SimVascular-style models with several wall faces (and
 // one), with and without given endpoints; labelmaps with specks, one-voxel
 // bridges, diagonal-only contacts and holes; a thresholded grey image with
-// noise; surfaces with stray pieces or holes in the wall. Each gives one path per outlet, every
+// noise; surfaces with stray pieces or holes in the wall; flat-ended models
+// decimated to a few hundred triangles (a wall of long slivers). Each gives one path per outlet, every
 // point inside the lumen, path ends within one radius of the vessel ends,
 // and a mean distance to the true axis within 1 % of R on surfaces, 3 % on
 // labelmaps (their staircase, as the voxelized-phantom tests allow).
@@ -16,6 +17,14 @@
 #include "TestingMacros.h"
 #include "TubePhantoms.h"
 #include "VesselInput.h"
+
+#include <vtkCleanPolyData.h>
+#include <vtkCylinderSource.h>
+#include <vtkLinearSubdivisionFilter.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTriangleFilter.h>
 
 #include <cstring>
 
@@ -219,6 +228,68 @@ int SurfaceStrays()
   return EXIT_SUCCESS;
 }
 
+// Models decimated hard, as planning tools and Slicer's decimation leave
+// them: the flat ends kept, the wall long slivers from end to end. Meshed
+// with the defaults (the wall is refined), whose few long wall tetrahedra
+// once made every isobar look narrower than a cell.
+int Decimated()
+{
+  auto decimated = [](const fc::Phantom& phantom, vtkIdType triangles) {
+    vtkNew<vtkQuadricDecimation> decimate;
+    decimate->SetInputData(phantom.ClosedSurface);
+    decimate->SetTargetReduction(1.0 - double(triangles) / phantom.ClosedSurface->GetNumberOfPolys());
+    decimate->VolumePreservationOn();
+    decimate->Update();
+    vtkSmartPointer<vtkPolyData> result = decimate->GetOutput();
+    std::printf("decimated %s: %lld triangles\n", phantom.Name.c_str(), static_cast<long long>(result->GetNumberOfPolys()));
+    return result;
+  };
+  auto run = [](const fc::VesselInput& input) {
+    fc::PipelineParameters parameters;
+    parameters.Endpoints = input.Endpoints;
+    fc::FlowCenterlinePipeline pipeline;
+    return pipeline.Run(input.Surface, parameters);
+  };
+  const fc::Phantom tube = fc::MakeStraightTube(1.0, 20.0, 32);
+  const fc::VesselInput tubeInput = fc::ResolveEndpoints(decimated(tube, 200), GivenEndpoints(tube), "decimated tube");
+  FC_CHECK(Check({ "decimated tube", &tube, {}, 0.01, false }, tubeInput, run(tubeInput)));
+  // A cylinder subdivided, then decimated by 90 %: TetGen leaves a few long
+  // tetrahedra along its slivers, and those made every isobar's mean cell
+  // size larger than its radius.
+  vtkNew<vtkCylinderSource> cylinder;
+  cylinder->SetRadius(1.0);
+  cylinder->SetHeight(20.0);
+  cylinder->SetResolution(32);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cylinder->GetOutputPort());
+  vtkNew<vtkLinearSubdivisionFilter> subdivide;
+  subdivide->SetInputConnection(triangles->GetOutputPort());
+  subdivide->SetNumberOfSubdivisions(3);
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(subdivide->GetOutputPort());
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputConnection(clean->GetOutputPort());
+  decimate->SetTargetReduction(0.9);
+  decimate->VolumePreservationOn();
+  vtkNew<vtkTransform> alongZ; // the source's axis is y
+  alongZ->RotateX(90);
+  vtkNew<vtkTransformPolyDataFilter> turn;
+  turn->SetTransform(alongZ);
+  turn->SetInputConnection(decimate->GetOutputPort());
+  turn->Update();
+  std::printf("decimated cylinder: %lld triangles\n", static_cast<long long>(turn->GetOutput()->GetNumberOfPolys()));
+  fc::Phantom centred = tube; // z from -10 to 10, as the source lies
+  for (Eigen::Vector3d& p : centred.Endpoints) p.z() -= 10;
+  for (auto& line : centred.TrueCenterline)
+    for (Eigen::Vector3d& p : line) p.z() -= 10;
+  const fc::VesselInput cylinderInput = fc::ResolveEndpoints(turn->GetOutput(), GivenEndpoints(centred), "decimated cylinder");
+  FC_CHECK(Check({ "decimated cylinder", &centred, {}, 0.01, false }, cylinderInput, run(cylinderInput)));
+  const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, 32);
+  const fc::VesselInput yInput = fc::ResolveEndpoints(decimated(y, 600), GivenEndpoints(y), "decimated Y");
+  FC_CHECK(Check({ "decimated Y", &y, Junction, 0.01, false }, yInput, run(yInput)));
+  return EXIT_SUCCESS;
+}
+
 // Holes in the side of the wall (a few triangles lost) are closed, with a
 // note, whether the endpoints are given (a closed Y) or taken from the open
 // rims (an open stenosis tube): neither counts them as vessel ends.
@@ -319,6 +390,7 @@ int main(int argc, char* argv[])
     run("modelfaces-walls-given", ModelFacesWallsGiven);
     run("surface-strays", SurfaceStrays);
     run("wall-holes", WallHoles);
+    run("decimated", Decimated);
     run("labelmap-specks", LabelmapSpecks);
     run("labelmap-diagonal", LabelmapDiagonal);
     run("labelmap-bridges", LabelmapBridges);
