@@ -24,9 +24,9 @@ struct IsobarPiece {
   Eigen::Vector3d MeanTriangleCenter = Eigen::Vector3d::Zero(); // paper eq. 8: plain mean of triangle centers
   double Area = 0;
   double EquivalentRadius = 0;         // sqrt(Area / pi)
-  // Median over the tetrahedra the piece was cut from of their mean edge
-  // length: a piece not much wider than the cells it cuts is no
-  // cross-section the mesh resolves.
+  // Median of the mean edge lengths of the tetrahedra the piece was cut
+  // from, each weighted by the area of the piece inside it: a piece not much
+  // wider than the cells it cuts is no cross-section the mesh resolves.
   double CellSize = 0;
   Eigen::Vector3d Normal = Eigen::Vector3d::Zero(); // area-weighted unit normal, downstream (along -grad p)
   bool Closed = false;                 // no boundary edge: a bubble around a local extremum, not a cross-section

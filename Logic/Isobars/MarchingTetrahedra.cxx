@@ -256,7 +256,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     }
   }
 
-  std::vector<double> tetrahedronSizes;
+  std::vector<std::pair<double, double>> tetrahedronSizes; // (mean edge, area of its triangle)
   for (int p = 0; p < numberOfPieces; ++p)
   {
     IsobarPiece& piece = result.Pieces[p];
@@ -267,7 +267,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     // triangles' centers weighted by their area projected on it.
     Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
     double area = 0;
-    std::vector<double>& cellSizes = tetrahedronSizes;
+    std::vector<std::pair<double, double>>& cellSizes = tetrahedronSizes;
     cellSizes.clear();
     for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
     {
@@ -277,13 +277,14 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
       {
         for (int k = m + 1; k < 4; ++k) edges += (mesh.Points[tet[m]] - mesh.Points[tet[k]]).norm();
       }
-      cellSizes.push_back(edges / 6.0);
+      const double cellSize = edges / 6.0;
       const auto& triangle = result.Triangles[i];
       const Eigen::Vector3d& a = result.Points[triangle[0]];
       const Eigen::Vector3d& b = result.Points[triangle[1]];
       const Eigen::Vector3d& c = result.Points[triangle[2]];
       const Eigen::Vector3d areaVector = 0.5 * (b - a).cross(c - a);
       const double triangleArea = areaVector.norm();
+      cellSizes.push_back({ cellSize, triangleArea });
       const Eigen::Vector3d center = (a + b + c) / 3.0;
       weighted += triangleArea * center;
       plain += center;
@@ -293,13 +294,23 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     }
     piece.Area = area;
     piece.EquivalentRadius = std::sqrt(area / M_PI);
-    // The median, not the mean: on a wall of long slivers (a decimated
-    // surface) a few long tetrahedra along it would make every cross-section
-    // look narrower than a cell.
+    // The area-weighted median, not the mean: on a wall of long slivers (a
+    // decimated surface) the long tetrahedra along it, many but each cut in
+    // a thin strip, would make every cross-section look narrower than a cell.
     if (!cellSizes.empty())
     {
-      std::nth_element(cellSizes.begin(), cellSizes.begin() + cellSizes.size() / 2, cellSizes.end());
-      piece.CellSize = cellSizes[cellSizes.size() / 2];
+      std::sort(cellSizes.begin(), cellSizes.end());
+      double below = 0;
+      piece.CellSize = cellSizes.back().first;
+      for (const auto& [size, triangleArea] : cellSizes)
+      {
+        below += triangleArea;
+        if (below >= 0.5 * area)
+        {
+          piece.CellSize = size;
+          break;
+        }
+      }
     }
     piece.MeanTriangleCenter = plain / std::max(1, piece.NumberOfTriangles);
     piece.AreaCentroid = area > 0 ? Eigen::Vector3d(weighted / area) : piece.MeanTriangleCenter;

@@ -38,7 +38,8 @@ struct TreeParameters {
   // around pressure bumps next to the wall) are no cross-sections either.
   bool IgnoreNonCrossSections = true;
   // Pieces whose equivalent radius is below this factor x their CellSize
-  // (the median of the mean edges of the tetrahedra they cut) are no cross-sections either:
+  // (the area-weighted median edge of the tetrahedra they cut) are no
+  // cross-sections either:
   // next to a rough wall the pressure leaves patches a few cells wide in the
   // pockets between bumps, which would link into the tree as a branch's end.
   // Measured with the mean over the tetrahedra, before the median replaced

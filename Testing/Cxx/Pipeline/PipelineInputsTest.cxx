@@ -253,37 +253,54 @@ int Decimated()
   const fc::Phantom tube = fc::MakeStraightTube(1.0, 20.0, 32);
   const fc::VesselInput tubeInput = fc::ResolveEndpoints(decimated(tube, 200), GivenEndpoints(tube), "decimated tube");
   FC_CHECK(Check({ "decimated tube", &tube, {}, 0.01, false }, tubeInput, run(tubeInput)));
-  // A cylinder subdivided, then decimated by 90 %: TetGen leaves a few long
-  // tetrahedra along its slivers, and those made every isobar's mean cell
-  // size larger than its radius.
-  vtkNew<vtkCylinderSource> cylinder;
-  cylinder->SetRadius(1.0);
-  cylinder->SetHeight(20.0);
-  cylinder->SetResolution(32);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(cylinder->GetOutputPort());
-  vtkNew<vtkLinearSubdivisionFilter> subdivide;
-  subdivide->SetInputConnection(triangles->GetOutputPort());
-  subdivide->SetNumberOfSubdivisions(3);
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(subdivide->GetOutputPort());
-  vtkNew<vtkQuadricDecimation> decimate;
-  decimate->SetInputConnection(clean->GetOutputPort());
-  decimate->SetTargetReduction(0.9);
-  decimate->VolumePreservationOn();
-  vtkNew<vtkTransform> alongZ; // the source's axis is y
-  alongZ->RotateX(90);
-  vtkNew<vtkTransformPolyDataFilter> turn;
-  turn->SetTransform(alongZ);
-  turn->SetInputConnection(decimate->GetOutputPort());
-  turn->Update();
-  std::printf("decimated cylinder: %lld triangles\n", static_cast<long long>(turn->GetOutput()->GetNumberOfPolys()));
+  // A cylinder subdivided, then decimated by 90 % (turned onto z before or
+  // after): TetGen leaves long tetrahedra along its slivers, many but each
+  // cut in a thin strip, and their mean size was larger than every isobar's
+  // radius, their plain median too when turned first.
   fc::Phantom centred = tube; // z from -10 to 10, as the source lies
   for (Eigen::Vector3d& p : centred.Endpoints) p.z() -= 10;
   for (auto& line : centred.TrueCenterline)
     for (Eigen::Vector3d& p : line) p.z() -= 10;
-  const fc::VesselInput cylinderInput = fc::ResolveEndpoints(turn->GetOutput(), GivenEndpoints(centred), "decimated cylinder");
-  FC_CHECK(Check({ "decimated cylinder", &centred, {}, 0.01, false }, cylinderInput, run(cylinderInput)));
+  for (bool turnFirst : { false, true })
+  {
+    vtkNew<vtkCylinderSource> cylinder;
+    cylinder->SetRadius(1.0);
+    cylinder->SetHeight(20.0);
+    cylinder->SetResolution(32);
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cylinder->GetOutputPort());
+    vtkNew<vtkLinearSubdivisionFilter> subdivide;
+    subdivide->SetInputConnection(triangles->GetOutputPort());
+    subdivide->SetNumberOfSubdivisions(3);
+    vtkNew<vtkCleanPolyData> clean;
+    clean->SetInputConnection(subdivide->GetOutputPort());
+    vtkNew<vtkTransform> alongZ; // the source's axis is y
+    alongZ->RotateX(90);
+    vtkNew<vtkTransformPolyDataFilter> turn;
+    turn->SetTransform(alongZ);
+    vtkNew<vtkQuadricDecimation> decimate;
+    decimate->SetTargetReduction(0.9);
+    decimate->VolumePreservationOn();
+    vtkAlgorithm* last = nullptr;
+    if (turnFirst)
+    {
+      turn->SetInputConnection(clean->GetOutputPort());
+      decimate->SetInputConnection(turn->GetOutputPort());
+      last = decimate;
+    }
+    else
+    {
+      decimate->SetInputConnection(clean->GetOutputPort());
+      turn->SetInputConnection(decimate->GetOutputPort());
+      last = turn;
+    }
+    last->Update();
+    vtkPolyData* surface = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+    const std::string name = std::string("decimated cylinder, turned ") + (turnFirst ? "first" : "after");
+    std::printf("%s: %lld triangles\n", name.c_str(), static_cast<long long>(surface->GetNumberOfPolys()));
+    const fc::VesselInput input = fc::ResolveEndpoints(surface, GivenEndpoints(centred), name);
+    FC_CHECK(Check({ name.c_str(), &centred, {}, 0.01, false }, input, run(input)));
+  }
   const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, 32);
   const fc::VesselInput yInput = fc::ResolveEndpoints(decimated(y, 600), GivenEndpoints(y), "decimated Y");
   FC_CHECK(Check({ "decimated Y", &y, Junction, 0.01, false }, yInput, run(yInput)));
