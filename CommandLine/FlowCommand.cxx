@@ -1,5 +1,6 @@
 // flowcenterline flow SURFACE --inlet ... --outlet ... -o flow.vtu
 // Boundaries, lumen mesh and steady flow; writes the mesh with pressure and velocity.
+#include "AtomicFile.h"
 #include "Commands.h"
 #include "CommandLineOptions.h"
 #include "Errors.h"
@@ -8,6 +9,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 namespace fc {
 
@@ -36,6 +38,8 @@ int RunFlowCommand(int argc, char** argv)
   FlowCenterlinePipeline pipeline;
   ConnectPipeline(pipeline, options);
   const PipelineResult result = pipeline.RunFlow(surface, options.Pipeline);
+  // As extract makes its output folder: only once there is something to put in it.
+  MakeDirectories(std::filesystem::u8path(options.Output).parent_path().u8string());
   WriteFlowField(options.Output, result.Mesh, result.Flow);
   WriteDetectedEndpoints(options);
 

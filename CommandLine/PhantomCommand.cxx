@@ -4,6 +4,7 @@
 #include "Commands.h"
 #include "Errors.h"
 #include "NamedPhantoms.h"
+#include "VtkXmlFile.h"
 
 #include <vtkNew.h>
 #include <vtkSTLWriter.h>
@@ -41,29 +42,25 @@ int RunPhantomCommand(int argc, char** argv)
     throw InputError("phantom: give the output file with -o FILE.stl");
   }
   const Phantom phantom = MakeNamedPhantom(argv[2]);
-  AtomicFile file(output);
-  const bool stl = output.size() > 4 && output.substr(output.size() - 4) == ".stl";
-  int written = 0;
-  if (stl)
+  if (output.size() > 4 && output.substr(output.size() - 4) == ".stl")
   {
+    RequireWritableFolder(output);
+    AtomicFile file(output);
     vtkNew<vtkSTLWriter> writer;
     writer->SetFileName(file.TemporaryPath().c_str());
     writer->SetInputData(phantom.ClosedSurface);
     writer->SetFileTypeToBinary();
-    written = writer->Write();
+    if (writer->Write() != 1)
+    {
+      throw InputError(output + ": the phantom could not be written");
+    }
+    file.Commit();
   }
   else
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(file.TemporaryPath().c_str());
-    writer->SetInputData(phantom.ClosedSurface);
-    written = writer->Write();
+    WriteVtkXmlFile(writer, phantom.ClosedSurface, output);
   }
-  if (written != 1)
-  {
-    throw InputError(output + ": the phantom could not be written");
-  }
-  file.Commit();
   for (size_t i = 0; i < phantom.Endpoints.size(); ++i)
   {
     const Eigen::Vector3d& p = phantom.Endpoints[i];

@@ -1,7 +1,7 @@
 #include "FlowFieldWriter.h"
-#include "AtomicFile.h"
 #include "Errors.h"
 #include "FlowFieldReader.h"
+#include "VtkXmlFile.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -70,18 +70,11 @@ void WriteFlowField(const std::string& path, const TetMesh& mesh, const FlowFiel
 {
   vtkSmartPointer<vtkUnstructuredGrid> grid;
   grid.TakeReference(NewFlowFieldGrid(mesh, &field));
-  AtomicFile file(path);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(file.TemporaryPath().c_str());
-  writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();
   writer->SetCompressionLevel(1); // zlib's fastest: aorta 0.18-0.24 -> 0.11-0.17 s, file +3 % (measured)
-  if (writer->Write() != 1)
-  {
-    throw InputError(path + ": the flow field could not be written");
-  }
-  file.Commit();
+  WriteVtkXmlFile(writer, grid, path);
 }
 
 } // namespace fc

@@ -1,14 +1,11 @@
 #include "CenterlinePolyData.h"
-#include "AtomicFile.h"
 #include "Errors.h"
 #include "PathProfile.h"
+#include "VtkXmlFile.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
-#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -19,10 +16,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <sstream>
-#include <vtksys/SystemTools.hxx>
-
-#include <filesystem>
 
 namespace fc {
 
@@ -114,50 +107,6 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name)
   return array;
 }
 
-// Collects VTK error messages instead of letting VTK print them, keeping
-// only what went wrong (not VTK's source file and line).
-struct ErrorCollector {
-  std::string Messages;
-  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ErrorCollector*>(clientData);
-    if (!callData)
-    {
-      return;
-    }
-    std::istringstream lines(static_cast<const char*>(callData));
-    std::string line;
-    while (std::getline(lines, line))
-    {
-      if (line.empty() || line.rfind("ERROR: In ", 0) == 0)
-      {
-        continue;
-      }
-      const size_t prefix = line.find("): ");
-      if (line.rfind("vtk", 0) == 0 && prefix != std::string::npos)
-      {
-        line = line.substr(prefix + 3);
-      }
-      self->Messages += (self->Messages.empty() ? "" : "; ") + line;
-    }
-  }
-};
-
-// The folder of path must exist and be writable; say so plainly if not.
-void CheckFolderWritable(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? std::string(".") : path.substr(0, std::max<size_t>(slash, 1));
-  std::error_code error;
-  if (!std::filesystem::is_directory(std::filesystem::u8path(folder), error))
-  {
-    throw InputError(path + ": cannot be written: the folder " + folder + " does not exist");
-  }
-  if (!vtksys::SystemTools::TestFileAccess(folder, vtksys::TEST_FILE_WRITE))
-  {
-    throw InputError(path + ": cannot be written: the folder " + folder + " is not writable");
-  }
-}
 } // namespace
 
 vtkSmartPointer<vtkPolyData> BuildCenterlinePolyData(const CenterlineResult& result)
@@ -243,17 +192,7 @@ void WritePolyDataFile(vtkPolyData* polyData, const std::string& path)
   {
     throw ComputeError(path + ": nothing to write (no polydata)");
   }
-  CheckFolderWritable(path);
-  AtomicFile file(path);
-  ErrorCollector errors;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&errors);
-  onError->SetCallback(&ErrorCollector::Callback);
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->AddObserver(vtkCommand::ErrorEvent, onError);
-  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
-  writer->SetInputData(polyData);
-  writer->SetFileName(file.TemporaryPath().c_str());
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff(); // raw binary, not base64
   writer->SetCompressorTypeToZLib();
@@ -261,12 +200,7 @@ void WritePolyDataFile(vtkPolyData* polyData, const std::string& path)
   // of 0.16-0.18 s at VTK's default level, files 2-7 % larger (measured).
   writer->SetCompressionLevel(1);
   writer->SetHeaderTypeToUInt64();
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
-  {
-    throw InputError(path + ": could not be written" +
-      (errors.Messages.empty() ? std::string(" (disk full?)") : ": " + errors.Messages));
-  }
-  file.Commit();
+  WriteVtkXmlFile(writer, polyData, path);
 }
 
 void WriteCenterlinePolyData(const CenterlineResult& result, const std::string& path)

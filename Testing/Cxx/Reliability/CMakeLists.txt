@@ -25,10 +25,11 @@ set_tests_properties(BadInput.GenerateCorpus PROPERTIES FIXTURES_SETUP BadInputC
 set(tubeEndpoints --inlet 0,0,0 --outlet 0,0,20)
 
 # fc_bad_input_case(NAME INPUT FILE NAMES TEXT EXPECT REGEX [COMMAND extract|flow]
-#                   [TIMEOUT s] [ARGS ...])
+#                   [TIMEOUT s] [MISSING_FOLDER] [ARGS ...])
+# MISSING_FOLDER: the output goes into a folder that does not exist.
 # FILE relative to the corpus: "src:" prefix = committed file, else generated.
 function(fc_bad_input_case name)
-  cmake_parse_arguments(C "" "INPUT;NAMES;EXPECT;COMMAND;TIMEOUT" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "MISSING_FOLDER" "INPUT;NAMES;EXPECT;COMMAND;TIMEOUT" "ARGS" ${ARGN})
   if(NOT C_COMMAND)
     set(C_COMMAND extract)
   endif()
@@ -45,15 +46,21 @@ function(fc_bad_input_case name)
   if(NOT DEFINED C_NAMES)
     get_filename_component(C_NAMES ${input} NAME)
   endif()
+  set(folder ${scratch}/${name})
+  set(createParent ON)
+  if(C_MISSING_FOLDER)
+    set(folder ${scratch}/${name}/missing)
+    set(createParent OFF)
+  endif()
   if(C_COMMAND STREQUAL "flow")
-    set(output ${scratch}/${name}/flow.vtu)
+    set(output ${folder}/flow.vtu)
   else()
-    set(output ${scratch}/${name}/out)
+    set(output ${folder}/out)
   endif()
   set(arguments ${C_COMMAND} ${input} ${C_ARGS} -o ${output} --quiet)
   string(REPLACE ";" "|" arguments "${arguments}")
   add_test(NAME BadInput.${name}
-    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:flowcenterline> -DOUTPUT=${output}
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:flowcenterline> -DOUTPUT=${output} -DCREATE_PARENT=${createParent}
       -DNAMES=${C_NAMES} -DEXPECT=${C_EXPECT} -DARGS=${arguments} -P ${runCase})
   set_tests_properties(BadInput.${name} PROPERTIES TIMEOUT ${C_TIMEOUT} LABELS "BadInput")
   if(fixture)
@@ -103,6 +110,11 @@ fc_bad_input_case(OutletOutside INPUT tube.stl NAMES "outlet" EXPECT "[a-z]" ARG
 fc_bad_input_case(SameInletOutlet INPUT tube.stl NAMES "outlet" EXPECT "[a-z]" ARGS --inlet 0,0,0 --outlet 0,0,0)
 fc_bad_input_case(NanEndpoint INPUT tube.stl NAMES "--inlet" EXPECT "not a number" ARGS --inlet nan,0,0 --outlet 0,0,20)
 fc_bad_input_case(FlowInletOutside INPUT tube.stl COMMAND flow NAMES "inlet" EXPECT "[a-z]"
+  ARGS --inlet 500,500,500 --outlet 0,0,20)
+# A failed run makes no output folder (flow makes a missing one only to write its result).
+fc_bad_input_case(FlowInletOutsideFolderMissing INPUT tube.stl COMMAND flow NAMES "inlet" EXPECT "[a-z]" MISSING_FOLDER
+  ARGS --inlet 500,500,500 --outlet 0,0,20)
+fc_bad_input_case(InletOutsideFolderMissing INPUT tube.stl NAMES "inlet" EXPECT "[a-z]" MISSING_FOLDER
   ARGS --inlet 500,500,500 --outlet 0,0,20)
 
 flowcenterline_add_test(TestMemoryGuard SOURCES TestMemoryGuard.cxx LIBRARIES FlowCenterlinePipeline)

@@ -1,11 +1,13 @@
 # Runs one bad-input case through the real flowcenterline binary and checks
 # that it fails the way a user can act on:
 #   - exit status 2 (bad input) or 3 (a stage failed): not 0, not a signal;
-#   - standard error names the input (NAMES) and the problem (EXPECT regex);
+#   - standard error names the input (NAMES) and the problem (EXPECT regex),
+#     in the tool's words only: no log line of VTK's;
 #   - nothing is written: OUTPUT (folder or file) does not exist afterwards,
 #     and no temporary sibling is left beside it.
 #
-# cmake -DTOOL=... -DOUTPUT=... -DNAMES=... -DEXPECT=... -DARGS=a|b|c -P RunBadInputCase.cmake
+# cmake -DTOOL=... -DOUTPUT=... -DNAMES=... -DEXPECT=... -DARGS=a|b|c [-DCREATE_PARENT=OFF] -P RunBadInputCase.cmake
+# CREATE_PARENT=OFF: OUTPUT's folder is left missing (and must stay so).
 foreach(variable TOOL OUTPUT NAMES EXPECT ARGS)
   if(NOT DEFINED ${variable})
     message(FATAL_ERROR "RunBadInputCase: ${variable} is not set")
@@ -16,7 +18,11 @@ string(REPLACE "|" ";" arguments "${ARGS}")
 file(REMOVE_RECURSE "${OUTPUT}")
 get_filename_component(parent "${OUTPUT}" DIRECTORY)
 get_filename_component(outputName "${OUTPUT}" NAME)
-file(MAKE_DIRECTORY "${parent}")
+if(NOT DEFINED CREATE_PARENT OR CREATE_PARENT)
+  file(MAKE_DIRECTORY "${parent}")
+else()
+  file(REMOVE_RECURSE "${parent}")
+endif()
 
 execute_process(COMMAND "${TOOL}" ${arguments}
   RESULT_VARIABLE status
@@ -37,11 +43,17 @@ endif()
 if(NOT err MATCHES "${EXPECT}")
   string(APPEND failures "standard error does not say what is wrong (expected to match '${EXPECT}')\n")
 endif()
+if(err MATCHES "ERR\\||vtk[A-Za-z]+\\.cxx:[0-9]+")
+  string(APPEND failures "standard error holds VTK's own log lines, not only the tool's message\n")
+endif()
 if(NOT err MATCHES "flowcenterline: ")
   string(APPEND failures "no 'flowcenterline: ' error line on standard error\n")
 endif()
 if(EXISTS "${OUTPUT}")
   string(APPEND failures "the output '${OUTPUT}' was created by a failed run\n")
+endif()
+if(DEFINED CREATE_PARENT AND NOT CREATE_PARENT AND EXISTS "${parent}")
+  string(APPEND failures "the missing output folder '${parent}' was created by a failed run\n")
 endif()
 file(GLOB leftovers "${parent}/.${outputName}.tmp*")
 if(leftovers)
