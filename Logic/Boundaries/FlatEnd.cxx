@@ -25,6 +25,12 @@ Eigen::Vector3d Centroid(const TriangleMesh& mesh, int t)
   return (mesh.Points[tri[0]] + mesh.Points[tri[1]] + mesh.Points[tri[2]]) / 3.0;
 }
 
+double DistanceToTriangle(const TriangleMesh& mesh, int t, const Eigen::Vector3d& q)
+{
+  const auto& tri = mesh.Triangles[t];
+  return (ClosestPointOnTriangle(q, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - q).norm();
+}
+
 // The triangle across edge (a, b) of triangle t, or -1.
 int Across(const TriangleMesh& mesh, const std::vector<std::vector<int>>& pointTriangles, int t, int a, int b)
 {
@@ -161,7 +167,7 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
     const auto& tri = mesh.Triangles[t];
     // Distance to the triangle, not its corners: a decimated face is a few
     // large triangles.
-    const double d = (ClosestPointOnTriangle(p, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - p).norm();
+    const double d = DistanceToTriangle(mesh, t, p);
     if (d > searchRadius || mesh.Labels[t] != WallId)
     {
       continue;
@@ -253,8 +259,7 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
     double distance = std::numeric_limits<double>::infinity();
     for (int t : face.Triangles)
     {
-      const auto& tri = mesh.Triangles[t];
-      distance = std::min(distance, (ClosestPointOnTriangle(p, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - p).norm());
+      distance = std::min(distance, DistanceToTriangle(mesh, t, p));
     }
     if (reach <= 2.0 * face.Radius && distance <= face.Radius)
     {
@@ -292,18 +297,14 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
       {
         continue;
       }
-      const auto& tri = mesh.Triangles[t];
-      auto distanceTo = [&](const Eigen::Vector3d& q) {
-        return (ClosestPointOnTriangle(q, mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]) - q).norm();
-      };
-      if (distanceTo(end.Center) > reach + ring)
+      if (DistanceToTriangle(mesh, t, end.Center) > reach + ring)
       {
         continue;
       }
       double nearest = std::numeric_limits<double>::infinity();
       for (int v : end.Rim)
       {
-        nearest = std::min(nearest, distanceTo(mesh.Points[v]));
+        nearest = std::min(nearest, DistanceToTriangle(mesh, t, mesh.Points[v]));
       }
       if (nearest > ring)
       {

@@ -256,7 +256,7 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     }
   }
 
-  std::vector<std::pair<double, double>> tetrahedronSizes; // (mean edge, area of its triangle)
+  std::vector<std::pair<double, double>> cellSizes; // per triangle of a piece: (its tetrahedron's mean edge, its area)
   for (int p = 0; p < numberOfPieces; ++p)
   {
     IsobarPiece& piece = result.Pieces[p];
@@ -267,7 +267,6 @@ IsobarSet ExtractIsobars(const TetMesh& mesh, const std::vector<double>& pressur
     // triangles' centers weighted by their area projected on it.
     Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
     double area = 0;
-    std::vector<std::pair<double, double>>& cellSizes = tetrahedronSizes;
     cellSizes.clear();
     for (int i = piece.FirstTriangle; i < piece.FirstTriangle + piece.NumberOfTriangles; ++i)
     {
