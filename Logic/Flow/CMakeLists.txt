@@ -4,6 +4,9 @@ add_library(FlowCenterlineFlow STATIC
   FlowBoundaryConditions.cxx
   FlowSolver.cxx
   LocalVesselRadius.cxx
+  MomentumSolver.cxx
+  PressurePreconditioner.cxx
+  SchurComplement.cxx
   FlowFieldWriter.cxx
   FlowFieldReader.cxx
 )
