@@ -12,3 +12,6 @@ flowcenterline_add_test(FlowSimpleTest SOURCES FlowSimpleTest.cxx
   LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
 flowcenterline_add_test(TestLocalVesselRadius SOURCES TestLocalVesselRadius.cxx
   LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
+# SolveFlow's parts on their own: the momentum solve, the Schur complement, the preconditioners.
+flowcenterline_add_test(TestFlowSolverParts SOURCES TestFlowSolverParts.cxx
+  LIBRARIES FlowCenterlineFlow FlowCenterlineMesh FlowCenterlinePhantoms)
