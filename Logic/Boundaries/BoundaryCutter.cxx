@@ -98,13 +98,7 @@ void AddCap(TriangleMesh& mesh, std::vector<int> rim, int label, const std::stri
 {
   // Short against the rim's own edges as well as the wall's: the wall of a
   // decimated vessel is long slivers, and against those a whole rim is short.
-  double rimLength = 0;
-  for (size_t i = 0; i < rim.size(); ++i)
-  {
-    rimLength += (mesh.Points[rim[i]] - mesh.Points[rim[(i + 1) % rim.size()]]).norm();
-  }
-  const double rimEdge = rim.empty() ? 0 : rimLength / rim.size();
-  rim = CollapseShortRimEdges(mesh, rim, 0.5 * std::min(MeanEdgeLengthAroundRim(mesh, rim), rimEdge));
+  rim = CollapseShortRimEdges(mesh, rim, 0.5 * std::min(MeanEdgeLengthAroundRim(mesh, rim), MeanRimEdgeLength(mesh, rim)));
   std::vector<Eigen::Vector3d> positions;
   for (int id : rim)
   {

@@ -293,11 +293,7 @@ FlatEnd FindFlatEnd(const TriangleMesh& mesh, const std::vector<std::vector<int>
     double turn = 0, area = 0;
     for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
     {
-      if (inFace[t])
-      {
-        continue;
-      }
-      if (DistanceToTriangle(mesh, t, end.Center) > reach + ring)
+      if (inFace[t] || DistanceToTriangle(mesh, t, end.Center) > reach + ring)
       {
         continue;
       }

@@ -22,6 +22,16 @@ bool Contains(const std::array<int, 3>& tri, int v)
 
 } // namespace
 
+double MeanRimEdgeLength(const TriangleMesh& mesh, const std::vector<int>& rim)
+{
+  double sum = 0;
+  for (size_t i = 0; i < rim.size(); ++i)
+  {
+    sum += (mesh.Points[rim[i]] - mesh.Points[rim[(i + 1) % rim.size()]]).norm();
+  }
+  return rim.empty() ? 0 : sum / rim.size();
+}
+
 double MeanEdgeLengthAroundRim(const TriangleMesh& mesh, const std::vector<int>& rim)
 {
   const std::set<int> onRim(rim.begin(), rim.end());
@@ -44,15 +54,7 @@ double MeanEdgeLengthAroundRim(const TriangleMesh& mesh, const std::vector<int>&
       ++count;
     }
   }
-  if (count == 0)
-  {
-    for (size_t i = 0; i < rim.size(); ++i)
-    {
-      sum += (mesh.Points[rim[i]] - mesh.Points[rim[(i + 1) % rim.size()]]).norm();
-    }
-    return rim.empty() ? 0 : sum / rim.size();
-  }
-  return sum / count;
+  return count == 0 ? MeanRimEdgeLength(mesh, rim) : sum / count;
 }
 
 std::vector<int> CollapseShortRimEdges(TriangleMesh& mesh, std::vector<int> rim, double minimumLength)

@@ -14,8 +14,11 @@ namespace fc {
 // mesh; points stay (unused).
 std::vector<int> CollapseShortRimEdges(TriangleMesh& mesh, std::vector<int> rim, double minimumLength);
 
+// Mean length of the rim's own edges (closed loop).
+double MeanRimEdgeLength(const TriangleMesh& mesh, const std::vector<int>& rim);
+
 // Mean length of the wall edges that touch the rim but do not lie on it: the
-// local mesh size a cap should match.
+// local mesh size a cap should match (the rim's own when there are none).
 double MeanEdgeLengthAroundRim(const TriangleMesh& mesh, const std::vector<int>& rim);
 
 } // namespace fc

@@ -188,10 +188,6 @@ vtkSmartPointer<vtkPolyData> BuildPathsPolyData(const CenterlineResult& result)
 
 void WritePolyDataFile(vtkPolyData* polyData, const std::string& path)
 {
-  if (!polyData)
-  {
-    throw ComputeError(path + ": nothing to write (no polydata)");
-  }
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff(); // raw binary, not base64

@@ -35,6 +35,7 @@ flowcenterline_add_test(PreparedSurfaceTest SOURCES PreparedSurfaceTest.cxx
   LIBRARIES ${libraries} FlowCenterlinePhantoms FlowCenterlineMesh VTK::FiltersSources)
 flowcenterline_add_test(FlatAndRaggedEndsTest SOURCES FlatAndRaggedEndsTest.cxx
   LIBRARIES ${libraries} FlowCenterlinePhantoms VTK::FiltersCore ARGS crossing)
+target_include_directories(FlatAndRaggedEndsTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Pipeline) # InputPhantoms.h
 foreach(part flat ragged decimated)
   add_test(NAME FlatAndRaggedEndsTest_${part} COMMAND FlatAndRaggedEndsTest ${part})
   set_tests_properties(FlatAndRaggedEndsTest_${part} PROPERTIES TIMEOUT 300)

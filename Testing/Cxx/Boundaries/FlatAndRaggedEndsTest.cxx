@@ -17,6 +17,7 @@
 #include "BoundaryCutter.h"
 #include "BranchingPhantoms.h"
 #include "CappedSurfaceChecks.h"
+#include "InputPhantoms.h"
 #include "MarchingCubesPhantoms.h"
 #include "OpenEndPhantoms.h"
 #include "RimTrim.h"
@@ -24,7 +25,6 @@
 #include "VesselEnds.h"
 
 #include <vtkCellData.h>
-#include <vtkQuadricDecimation.h>
 
 #include <cstring>
 #include <functional>
@@ -184,12 +184,7 @@ int DecimatedFlatEnds(const std::string& shape, vtkIdType triangles)
     }
   }
   const fc::Phantom vessel = fc::MakeBranchingPhantom(shape, segments, 0.3, 32);
-  vtkNew<vtkQuadricDecimation> decimate;
-  decimate->SetInputData(vessel.ClosedSurface);
-  decimate->SetTargetReduction(1.0 - double(triangles) / vessel.ClosedSurface->GetNumberOfPolys());
-  decimate->VolumePreservationOn();
-  decimate->Update();
-  vtkPolyData* surface = decimate->GetOutput();
+  const vtkSmartPointer<vtkPolyData> surface = fctest::DecimatedTo(vessel.ClosedSurface, triangles);
   const fc::CappedSurface capped = fc::CutAndCapBoundaries(surface, vessel.Endpoints);
   const fc::TriangleMesh mesh = fc::TriangleMesh::FromPolyData(capped.Surface);
   const fc::TriangleMesh input = fc::TriangleMesh::FromPolyData(surface);

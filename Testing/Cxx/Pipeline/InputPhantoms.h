@@ -3,7 +3,7 @@
 // SimVascular-style models whose ModelFaceID has one wall face per vessel,
 // labelmaps with specks, one-voxel bridges, diagonal-only contacts and holes,
 // thresholded grey images with noise, surfaces with stray pieces beside the
-// vessel.
+// vessel, models decimated hard.
 #include "CappedSurface.h"
 #include "Phantom.h"
 #include "SurfaceReader.h"
@@ -16,6 +16,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkShortArray.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
@@ -31,6 +32,20 @@
 #include <vector>
 
 namespace fctest {
+
+// surface decimated toward `triangles` triangles (vtkQuadricDecimation,
+// volume preserving), as planning tools and Slicer's decimation leave a
+// model: the wall becomes long slivers.
+inline vtkSmartPointer<vtkPolyData> DecimatedTo(vtkPolyData* surface, vtkIdType triangles)
+{
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputData(surface);
+  decimate->SetTargetReduction(1.0 - double(triangles) / surface->GetNumberOfPolys());
+  decimate->VolumePreservationOn();
+  decimate->Update();
+  vtkSmartPointer<vtkPolyData> result = decimate->GetOutput();
+  return result;
+}
 
 // Distance from p to the segment ab.
 inline double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)

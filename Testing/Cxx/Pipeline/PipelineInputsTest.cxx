@@ -235,12 +235,7 @@ int SurfaceStrays()
 int Decimated()
 {
   auto decimated = [](const fc::Phantom& phantom, vtkIdType triangles) {
-    vtkNew<vtkQuadricDecimation> decimate;
-    decimate->SetInputData(phantom.ClosedSurface);
-    decimate->SetTargetReduction(1.0 - double(triangles) / phantom.ClosedSurface->GetNumberOfPolys());
-    decimate->VolumePreservationOn();
-    decimate->Update();
-    vtkSmartPointer<vtkPolyData> result = decimate->GetOutput();
+    vtkSmartPointer<vtkPolyData> result = fctest::DecimatedTo(phantom.ClosedSurface, triangles);
     std::printf("decimated %s: %lld triangles\n", phantom.Name.c_str(), static_cast<long long>(result->GetNumberOfPolys()));
     return result;
   };
