@@ -16,6 +16,7 @@ if(FLOWCENTERLINE_XVFB_RUN)
   add_test(NAME qFlowCenterlineWidgetsTest
     COMMAND ${FLOWCENTERLINE_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
       $<TARGET_FILE:qFlowCenterlineWidgetsTest>)
+  set_tests_properties(qFlowCenterlineWidgetsTest PROPERTIES RESOURCE_LOCK XvfbDisplay) # see Testing/Cxx/Report
 else()
   add_test(NAME qFlowCenterlineWidgetsTest COMMAND qFlowCenterlineWidgetsTest)
   set_tests_properties(qFlowCenterlineWidgetsTest PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)

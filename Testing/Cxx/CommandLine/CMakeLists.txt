@@ -34,8 +34,12 @@ foreach(check ${checks})
     set_tests_properties(CommandLine.${check} PROPERTIES FIXTURES_SETUP CommandLineExtract)
   else()
     # One at a time: path and path-errors both list the extract folder.
+    set(locks CommandLineExtractFolder)
+    if(check STREQUAL "report" AND xvfbRun)
+      list(APPEND locks XvfbDisplay) # one xvfb-run -a at a time (see Testing/Cxx/Report)
+    endif()
     set_tests_properties(CommandLine.${check} PROPERTIES FIXTURES_REQUIRED CommandLineExtract
-      RESOURCE_LOCK CommandLineExtractFolder)
+      RESOURCE_LOCK "${locks}")
   endif()
 endforeach()
 

@@ -11,6 +11,9 @@ if(TARGET FlowCenterlineReport AND TARGET FlowCenterlinePipeline)
   find_program(XVFB_RUN_EXECUTABLE xvfb-run)
   if(XVFB_RUN_EXECUTABLE)
     add_test(NAME TestReport COMMAND ${XVFB_RUN_EXECUTABLE} -a $<TARGET_FILE:TestReport>)
+    # xvfb-run -a picks a free display number with no lock: two started at
+    # once can take the same one, and one of them fails to start.
+    set_tests_properties(TestReport PROPERTIES RESOURCE_LOCK XvfbDisplay)
   else()
     add_test(NAME TestReport COMMAND TestReport)
   endif()
