@@ -120,6 +120,9 @@ Mesh:
                            (no measurable gain; a TetGen crash then ends the run with no error message)
   --keep-fine-surface      mesh a surface much finer than the mesh size as it is (slower) instead of
                            decimating it toward the mesh size, within 5 % of the thinnest radius
+  --tetgen-refines-wall     leave a wall too coarse to keep (a decimated model's slivers) to TetGen's
+                           refinement (slower, more tetrahedra) instead of remeshing it to the
+                           --min-cells-across size
   --max-memory SIZE        refuse a run whose mesh would need more (e.g. 8G, 512M; default half the RAM)
 
 Flow (lengths mm, speed mm/s, viscosity Pa*s, density kg/m^3, pressure Pa):
@@ -235,6 +238,7 @@ CommandLineOptions ParseCommandLine(int argc, char** argv, int first, const std:
     else if (key == "max-edge") p.Mesh.MaxEdgeLength = ParseNumber(key, value());
     else if (key == "no-intersection-check") p.Mesh.CheckSelfIntersections = false;
     else if (key == "keep-fine-surface") p.Mesh.CoarsenFineSurface = false;
+    else if (key == "tetgen-refines-wall") p.Mesh.RemeshCoarseWall = false;
     else if (key == "in-process-tetgen") inProcessTetGen = true;
     else if (key == "max-memory") MemoryGuard::SetLimitBytes(MemoryGuard::ParseSize("--max-memory", value()));
     else if (key == "viscosity") p.Flow.Viscosity = ParseNumber(key, value());

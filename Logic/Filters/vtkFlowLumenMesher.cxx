@@ -155,6 +155,7 @@ void vtkFlowLumenMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxEdgeLength: " << this->GetMaxEdgeLength() << "\n";
   os << indent << "WallRefinement: " << this->GetWallRefinement() << "\n";
   os << indent << "CoarsenFineSurface: " << this->GetCoarsenFineSurface() << "\n";
+  os << indent << "RemeshCoarseWall: " << this->GetRemeshCoarseWall() << "\n";
   os << indent << "CheckSelfIntersections: " << this->GetCheckSelfIntersections() << "\n";
   os << indent << "NumberOfExecutions: " << this->NumberOfExecutions << "\n";
   os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";

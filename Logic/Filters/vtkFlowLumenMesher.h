@@ -63,6 +63,10 @@ public:
   void SetCoarsenFineSurface(bool value) { this->AssignParameter(this->Parameters.CoarsenFineSurface, value); }
   bool GetCoarsenFineSurface() { return this->Parameters.CoarsenFineSurface; }
   vtkBooleanMacro(CoarsenFineSurface, bool);
+  /// Remesh a wall too coarse to keep to the MinimumCellsAcrossDiameter size (default on; off: TetGen refines it).
+  void SetRemeshCoarseWall(bool value) { this->AssignParameter(this->Parameters.RemeshCoarseWall, value); }
+  bool GetRemeshCoarseWall() { return this->Parameters.RemeshCoarseWall; }
+  vtkBooleanMacro(RemeshCoarseWall, bool);
   /// Look for self-intersections before meshing (default on; off only for surfaces known to be clean).
   void SetCheckSelfIntersections(bool value) { this->AssignParameter(this->Parameters.CheckSelfIntersections, value); }
   bool GetCheckSelfIntersections() { return this->Parameters.CheckSelfIntersections; }

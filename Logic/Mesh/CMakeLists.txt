@@ -6,6 +6,7 @@ add_library(FlowCenterlineMesh STATIC
   SelfIntersections.cxx
   SizeField.cxx
   SurfaceCoarsening.cxx
+  SurfaceRemeshing.cxx
   TetGenExchange.cxx
   TetGenExecutable.cxx
   TetGenRunner.cxx

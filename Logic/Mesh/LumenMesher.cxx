@@ -5,6 +5,7 @@
 #include "MeshPieces.h"
 #include "SelfIntersections.h"
 #include "SizeField.h"
+#include "SurfaceRemeshing.h"
 #include "TetGenRunner.h"
 
 #include <Eigen/Geometry>
@@ -102,6 +103,87 @@ int OrientFacesOutward(TetMesh& mesh)
   return static_cast<int>(std::count(found.begin(), found.end(), 0));
 }
 
+// TetGen's piecewise linear complex: the triangles of `surface` with their
+// boundary ids (shifted by one: TetGen reads marker 0 as "none") and a size
+// metric at each point.
+void FillTetGenInput(vtkPolyData* surface, const std::vector<int>& boundaryIds, const std::vector<double>& metric,
+  tetgenio& in)
+{
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  const vtkIdType numberOfCells = surface->GetNumberOfCells();
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(numberOfPoints);
+  in.pointlist = new REAL[3 * numberOfPoints];
+  in.numberofpointmtrs = 1;
+  in.pointmtrlist = new REAL[numberOfPoints];
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    surface->GetPoint(v, in.pointlist + 3 * v);
+    in.pointmtrlist[v] = metric[v];
+  }
+  in.numberoffacets = static_cast<int>(numberOfCells);
+  in.facetlist = new tetgenio::facet[numberOfCells];
+  in.facetmarkerlist = new int[numberOfCells];
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    surface->GetCellPoints(c, npts, pts);
+    tetgenio::facet& facet = in.facetlist[c];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      facet.polygonlist[0].vertexlist[i] = static_cast<int>(pts[i]);
+    }
+    in.facetmarkerlist[c] = boundaryIds[c] + 1;
+  }
+}
+
+std::vector<int> BoundaryIdsOf(vtkPolyData* surface)
+{
+  vtkDataArray* tags = surface->GetCellData()->GetArray(BoundaryIdArrayName);
+  std::vector<int> ids(surface->GetNumberOfCells());
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    ids[c] = static_cast<int>(tags->GetTuple1(c));
+  }
+  return ids;
+}
+
+// TetGen 1.5 as packaged crashes (instead of throwing) on a self-
+// intersecting PLC: in process that ends the program; in the helper it is an
+// error, found before meshing here rather than after the crash. Our grid
+// search takes ~20 ms on the aorta; TetGen's own -d check ~0.4 s, so it runs
+// only to confirm what the grid search finds.
+void CheckNoSelfIntersections(vtkPolyData* surface, const std::vector<int>& boundaryIds, const TetGenProcess& helper,
+  const Progress& progress)
+{
+  const std::vector<TriangleIntersection> intersections = FindSelfIntersections(surface, 1000, progress);
+  // The grid test works in floating point with tolerances: triangles that
+  // only touch (a flat cap meeting a wall that bends at the rim) can read as
+  // crossing. TetGen's exact -d check decides those few cases.
+  if (intersections.empty())
+  {
+    return;
+  }
+  tetgenio in, exact;
+  FillTetGenInput(surface, boundaryIds, std::vector<double>(surface->GetNumberOfPoints(), 0.0), in);
+  RunTetGen("pdzQ", in, exact, helper, progress);
+  if (exact.numberoftrifaces > 0)
+  {
+    const std::string count = intersections.size() >= 1000 ? "1000 or more" : std::to_string(intersections.size());
+    throw ComputeError("Tetrahedral meshing failed: " + TetGenErrorMeaning(3) + " (" + count +
+      " pairs of intersecting triangles, one near " + FormatPoint(intersections.front().Point.data()) +
+      "). Repair the surface or move the cut planes away from the defect.");
+  }
+  progress.Check();
+}
+
 // Returns the heap that TetGen freed to the system. glibc keeps freed small
 // blocks in its heap, and the solver's large factors are mapped separately,
 // so without this the ~40 MB TetGen used on the aorta stays resident and
@@ -170,107 +252,81 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     }
   }
   // Keep the surface as given (-Y) when it already resolves the vessel;
-  // otherwise its wall is refined to the minimum size.
+  // otherwise its wall is remeshed to the minimum size and that is kept
+  // (SurfaceRemeshing.h), or, failing that, TetGen refines it.
   std::vector<double> minimumSize(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     minimumSize[v] = MinimumWallEdgeLength(wallSize[v], parameters);
   }
-  const bool keepSurface = FractionOfLongEdges(surface, minimumSize, 1.5) <= 0.01;
+  const bool keepInput = FractionOfLongEdges(surface, minimumSize, 1.5) <= 0.01;
+
+  if (parameters.CheckSelfIntersections)
+  {
+    CheckNoSelfIntersections(surface, boundaryIds, HelperProcess(parameters), progress);
+  }
+
+  // With a kept surface the wall triangles already fix the size there; the
+  // metric lets cells grow toward the axis. Otherwise the metric also
+  // drives the refinement of the wall itself, to the size a kept surface
+  // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
+  // interior from the wall, and refining a coarse wall to
+  // CellsAcrossDiameter cost 3.8 times the tetrahedra (736k instead of
+  // 196k on a decimated 12-outlet tree; 390k at 6), with every accuracy
+  // test within its bound either way.
+  std::vector<double> keptMetric(numberOfPoints), refinedMetric(numberOfPoints);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    keptMetric[v] = MetricPerEdgeLength * sizes.AxisEdgeLength[v];
+    refinedMetric[v] = MetricPerEdgeLength * minimumSize[v];
+  }
+  RemeshedSurface remeshed;
+  if (!keepInput && parameters.RemeshCoarseWall)
+  {
+    progress.Report("Meshing lumen", 0.05, "remeshing the coarse wall");
+    remeshed = RemeshToEdgeLength(surface, boundaryIds, minimumSize, {refinedMetric});
+    // A remesh that crosses itself (two vessels closer than the mesh size)
+    // is dropped: TetGen then refines the input's wall.
+    const bool crossing = remeshed.Surface && !FindSelfIntersections(remeshed.Surface, 1, progress).empty();
+    if (!remeshed.Surface || crossing)
+    {
+      remeshed.Surface = nullptr;
+      progress.Report("Meshing lumen", 0.05, std::string("the remeshed wall ") +
+        (crossing ? "crosses itself" : "is not closed") + "; TetGen refines the wall as given");
+    }
+    progress.Check();
+  }
+
+  auto switchesFor = [&](bool kept) {
+    std::ostringstream switches;
+    switches << "pzQm" << (kept ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
+    if (parameters.MinDihedralAngle > 0)
+    {
+      switches << "/" << parameters.MinDihedralAngle;
+    }
+    return switches.str();
+  };
 
   // TetGen's input, output and pools live in this scope only; their memory
   // goes back to the system before the solver allocates its factors.
   TetMesh mesh;
   {
     tetgenio in, out;
-    in.firstnumber = 0;
-    in.numberofpoints = static_cast<int>(numberOfPoints);
-    in.pointlist = new REAL[3 * numberOfPoints];
-    in.numberofpointmtrs = 1;
-    in.pointmtrlist = new REAL[numberOfPoints];
-    for (vtkIdType v = 0; v < numberOfPoints; ++v)
+    if (remeshed.Surface)
     {
-      surface->GetPoint(v, in.pointlist + 3 * v);
+      FillTetGenInput(remeshed.Surface, BoundaryIdsOf(remeshed.Surface), remeshed.PointFields[0], in);
     }
-    // With a kept surface the wall triangles already fix the size there; the
-    // metric lets cells grow toward the axis. Otherwise the metric also
-    // drives the refinement of the wall itself, to the size a kept surface
-    // must resolve (MinimumCellsAcrossDiameter), no finer: TetGen sizes the
-    // interior from the wall, and refining a coarse wall to
-    // CellsAcrossDiameter cost 3.8 times the tetrahedra (736k instead of
-    // 196k on a decimated 12-outlet tree; 390k at 6), with every accuracy
-    // test within its bound either way.
-    auto setMetric = [&](bool kept) {
-      for (vtkIdType v = 0; v < numberOfPoints; ++v)
-      {
-        in.pointmtrlist[v] = MetricPerEdgeLength * (kept ? sizes.AxisEdgeLength[v] : minimumSize[v]);
-      }
-    };
-    setMetric(keepSurface);
-    in.numberoffacets = static_cast<int>(numberOfCells);
-    in.facetlist = new tetgenio::facet[numberOfCells];
-    in.facetmarkerlist = new int[numberOfCells];
-    for (vtkIdType c = 0; c < numberOfCells; ++c)
+    else
     {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      surface->GetCellPoints(c, npts, pts);
-      tetgenio::facet& facet = in.facetlist[c];
-      tetgenio::init(&facet);
-      facet.numberofpolygons = 1;
-      facet.polygonlist = new tetgenio::polygon[1];
-      tetgenio::init(&facet.polygonlist[0]);
-      facet.polygonlist[0].numberofvertices = 3;
-      facet.polygonlist[0].vertexlist = new int[3];
-      for (int i = 0; i < 3; ++i)
-      {
-        facet.polygonlist[0].vertexlist[i] = static_cast<int>(pts[i]);
-      }
-      // TetGen reads marker 0 as "none": shift the ids by one.
-      in.facetmarkerlist[c] = boundaryIds[c] + 1;
+      FillTetGenInput(surface, boundaryIds, keepInput ? keptMetric : refinedMetric, in);
     }
-
-    if (parameters.CheckSelfIntersections)
-    {
-      // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
-      // intersecting PLC: in process that ends the program; in the helper it
-      // is an error, found before meshing here rather than after the crash.
-      // Our grid search takes ~20 ms on the aorta; TetGen's own -d check
-      // ~0.4 s, so it runs only to confirm what the grid search finds.
-      const std::vector<TriangleIntersection> intersections = FindSelfIntersections(surface, 1000, progress);
-      // The grid test works in floating point with tolerances: triangles that
-      // only touch (a flat cap meeting a wall that bends at the rim) can read
-      // as crossing. TetGen's exact -d check decides those few cases.
-      bool confirmed = !intersections.empty();
-      if (confirmed)
-      {
-        tetgenio exact;
-        RunTetGen("pdzQ", in, exact, HelperProcess(parameters), progress);
-        confirmed = exact.numberoftrifaces > 0;
-      }
-      if (confirmed)
-      {
-        const std::string count = intersections.size() >= 1000 ? "1000 or more" : std::to_string(intersections.size());
-        throw ComputeError("Tetrahedral meshing failed: " + TetGenErrorMeaning(3) + " (" + count +
-          " pairs of intersecting triangles, one near " + FormatPoint(intersections.front().Point.data()) +
-          "). Repair the surface or move the cut planes away from the defect.");
-      }
-      progress.Check();
-    }
-
-    auto switchesFor = [&](bool kept) {
-      std::ostringstream switches;
-      switches << "pzQm" << (kept ? "Y" : "") << "q" << parameters.RadiusEdgeRatio;
-      if (parameters.MinDihedralAngle > 0)
-      {
-        switches << "/" << parameters.MinDihedralAngle;
-      }
-      return switches.str();
-    };
-    progress.Report("Meshing lumen", 0.1, "TetGen -" + switchesFor(keepSurface));
+    const bool kept = keepInput || remeshed.Surface;
+    progress.Report("Meshing lumen", 0.1,
+      "TetGen -" + switchesFor(kept) + (remeshed.Surface ? " on the wall remeshed to " +
+        std::to_string(remeshed.Surface->GetNumberOfPolys()) + " triangles" : ""));
     try
     {
-      RunTetGen(switchesFor(keepSurface), in, out, HelperProcess(parameters), progress);
+      RunTetGen(switchesFor(kept), in, out, HelperProcess(parameters), progress);
     }
     catch (const TetGenFailed& failure)
     {
@@ -278,13 +334,15 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
       // still mesh when free to split the wall; only when that fails too is
       // the run an error, the first failure's. (Collapsed triangles, which
       // crash it either way, are merged away before: SurfaceCoarsening.)
-      if (!keepSurface)
+      if (!kept)
       {
         throw;
       }
       progress.Report("Meshing lumen", 0.1, "TetGen could not keep the surface as it is; meshing again with the wall refined (-" +
         switchesFor(false) + ")");
-      setMetric(false);
+      in.deinitialize();
+      in.initialize();
+      FillTetGenInput(surface, boundaryIds, refinedMetric, in);
       out.deinitialize(); // whatever a failed run left
       out.initialize();
       try

@@ -36,8 +36,9 @@ struct MeshParameters {
   double StraightWallRefinement = 2;
   // The surface is kept as given (TetGen -Y, much faster) when no more than 1 %
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
-  // otherwise TetGen refines its wall to the MinimumCellsAcrossDiameter size
-  // and sizes the interior from it. 4, not 6: a wall TetGen refines comes
+  // otherwise its wall is remeshed to edges no longer than the
+  // MinimumCellsAcrossDiameter size (RemeshCoarseWall; before, TetGen refined
+  // it) and the interior is sized from it. 4, not 6: a wall TetGen refines comes
   // out at about 0.6 of the size asked for (branches of R 1.5 mm: 0.42 mm
   // edges for 0.67 mm), and 4 gives the benchmark's decimated 12-outlet tree
   // 196k instead of 390k tetrahedra, 7.5 instead of 11.6 s (whole process),
@@ -59,6 +60,11 @@ struct MeshParameters {
   // (CoarsenFineSurface, in the pipeline): the lumen mesh then follows the
   // mesh size, not the size of the input's triangles.
   bool CoarsenFineSurface = true;
+  // A wall too coarse to keep (the slivers of a decimated model) is remeshed
+  // to the MinimumCellsAcrossDiameter size and then kept (RemeshToEdgeLength,
+  // SurfaceRemeshing.h); false leaves its refinement to TetGen, which splits
+  // the slivers in place.
+  bool RemeshCoarseWall = true;
   // Look for self-intersections before meshing (FindSelfIntersections, ~30 ms
   // on the aorta) and name a point where the surface crosses itself. Without
   // it a self-intersecting surface still fails with an error (TetGen's, or,

@@ -24,3 +24,5 @@ flowcenterline_add_test(TestMeshPieces SOURCES TestMeshPieces.cxx
 target_include_directories(TestMeshPieces PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Phantoms)
 flowcenterline_add_test(TestMeshCoarseWall SOURCES TestMeshCoarseWall.cxx
   LIBRARIES FlowCenterlineMesh)
+flowcenterline_add_test(TestSurfaceRemeshing SOURCES TestSurfaceRemeshing.cxx
+  LIBRARIES FlowCenterlineMesh)
