@@ -2,6 +2,8 @@
 // A plain triangle list with one label per triangle: the working form of the
 // surface while its ends are cut and capped. Points are only ever appended,
 // so point ids (and the rims found on the input) stay valid across cuts.
+#include "ClosestPointOnTriangle.h"
+
 #include <Eigen/Core>
 
 #include <vtkPolyData.h>
@@ -39,9 +41,6 @@ struct NearestSurfacePoint {
   double Distance = 0;
 };
 NearestSurfacePoint FindNearestSurfacePoint(const TriangleMesh& mesh, const Eigen::Vector3d& p);
-
-Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
 // Smallest interior angle of triangle abc, in degrees.
 double MinimumAngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);

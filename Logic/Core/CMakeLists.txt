@@ -1,4 +1,5 @@
 add_library(FlowCenterlineCore STATIC
+  ClosestPointOnTriangle.cxx
   Errors.cxx
   Progress.cxx
   TetFaces.cxx

@@ -1,10 +1,13 @@
 #include "SurfaceRemeshing.h"
 
+#include "ClosestPointOnTriangle.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <unordered_set>
 #include <utility>
@@ -36,18 +39,39 @@ constexpr double FlatEdgeCosine = 0.866;
 
 using Vector3 = Eigen::Vector3d;
 
-// The input surface, one locator per boundary id: a point moved on a wall is
-// put back onto the wall, never onto a cap across the rim.
+// The input surface. A point is projected by walking from the input triangle
+// it was last projected onto (its home) to neighbouring triangles while they
+// are nearer: a relaxed point moves less than an edge, so this takes a few
+// steps where a locator search costs a cell evaluation per triangle in each
+// bin it looks at (0.27 of 0.47 s on the decimated 12-outlet tree). Only
+// triangles of the point's own boundary id are taken: a point moved on a
+// wall is put back onto the wall, never onto a cap across the rim. A point
+// with no home yet, or one the walk leaves far off, is found with one
+// locator per boundary id.
 class ReferenceSurface {
 public:
   ReferenceSurface(vtkPolyData* surface, const std::vector<int>& labels, int numberOfFields,
     const std::vector<double>& fields)
-    : Fields(fields), NumberOfFields(numberOfFields)
+    : Labels(labels), Fields(fields), NumberOfFields(numberOfFields)
   {
     const vtkIdType numberOfCells = surface->GetNumberOfCells();
+    this->Points.resize(surface->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+    {
+      surface->GetPoint(v, this->Points[v].data());
+    }
+    this->PointTriangles.resize(this->Points.size());
     std::map<int, std::vector<vtkIdType>> cellsOfLabel;
     for (vtkIdType c = 0; c < numberOfCells; ++c)
     {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      surface->GetCellPoints(c, npts, pts);
+      this->Corners.push_back({static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2])});
+      for (int i = 0; i < 3; ++i)
+      {
+        this->PointTriangles[pts[i]].push_back(static_cast<int>(c));
+      }
       cellsOfLabel[labels[c]].push_back(c);
     }
     for (const auto& entry : cellsOfLabel)
@@ -57,11 +81,9 @@ public:
       vtkNew<vtkCellArray> polys;
       for (vtkIdType c : entry.second)
       {
-        vtkIdType npts;
-        const vtkIdType* pts;
-        surface->GetCellPoints(c, npts, pts);
-        polys->InsertNextCell(npts, pts);
-        part.Corners.push_back({static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2])});
+        const auto& corners = this->Corners[c];
+        const vtkIdType ids[3] = {corners[0], corners[1], corners[2]};
+        polys->InsertNextCell(3, ids);
       }
       part.Data = vtkSmartPointer<vtkPolyData>::New();
       part.Data->SetPoints(surface->GetPoints());
@@ -70,24 +92,83 @@ public:
       part.Locator->SetDataSet(part.Data);
       part.Locator->BuildLocator();
     }
-    this->Points.resize(surface->GetNumberOfPoints());
-    for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
-    {
-      surface->GetPoint(v, this->Points[v].data());
-    }
   }
 
-  // The nearest point of the input with boundary id `label`; its fields in
-  // `fields` (barycentric on the triangle found).
-  Vector3 Project(int label, const Vector3& p, double* fields) const
+  // An input triangle of boundary id `label` at input point v (-1 if none).
+  int TriangleAt(int v, int label) const
   {
-    const Part& part = this->Parts.at(label);
-    double closest[3], distance2;
-    vtkIdType cell;
-    int subId;
-    part.Locator->FindClosestPoint(p.data(), closest, cell, subId, distance2);
-    const Vector3 q(closest[0], closest[1], closest[2]);
-    const auto& corners = part.Corners[cell];
+    for (int t : this->PointTriangles[v])
+    {
+      if (this->Labels[t] == label)
+      {
+        return t;
+      }
+    }
+    return -1;
+  }
+
+  // The nearest point of the input with boundary id `label`, its fields in
+  // `fields` (barycentric on the triangle found), and that triangle in home.
+  Vector3 Project(int label, const Vector3& p, double walkLimit, double* fields, int& home) const
+  {
+    Vector3 q;
+    double best = std::numeric_limits<double>::infinity();
+    if (home >= 0 && this->Labels[home] == label)
+    {
+      q = this->Closest(home, p);
+      best = (q - p).squaredNorm();
+      for (int step = 0; step < 64; ++step)
+      {
+        int next = home;
+        for (int corner : this->Corners[home])
+        {
+          for (int t : this->PointTriangles[corner])
+          {
+            if (t == home || this->Labels[t] != label)
+            {
+              continue;
+            }
+            const Vector3 candidate = this->Closest(t, p);
+            const double d2 = (candidate - p).squaredNorm();
+            if (d2 < best)
+            {
+              best = d2;
+              q = candidate;
+              next = t;
+            }
+          }
+        }
+        if (next == home)
+        {
+          break;
+        }
+        home = next;
+      }
+    }
+    if (!(best <= walkLimit * walkLimit))
+    {
+      const Part& part = this->Parts.at(label);
+      double closest[3], distance2;
+      vtkIdType cell;
+      int subId;
+      part.Locator->FindClosestPoint(p.data(), closest, cell, subId, distance2);
+      home = static_cast<int>(part.Cells[cell]);
+      q = this->Closest(home, p);
+    }
+    this->Interpolate(home, q, fields);
+    return q;
+  }
+
+private:
+  Vector3 Closest(int t, const Vector3& p) const
+  {
+    const auto& corners = this->Corners[t];
+    return ClosestPointOnTriangle(p, this->Points[corners[0]], this->Points[corners[1]], this->Points[corners[2]]);
+  }
+
+  void Interpolate(int t, const Vector3& q, double* fields) const
+  {
+    const auto& corners = this->Corners[t];
     const Vector3 &a = this->Points[corners[0]], &b = this->Points[corners[1]], &c = this->Points[corners[2]];
     const Vector3 n = (b - a).cross(c - a);
     const double area2 = n.squaredNorm();
@@ -98,32 +179,33 @@ public:
       w[1] = (c - q).cross(a - q).dot(n) / area2;
       w[2] = 1 - w[0] - w[1];
     }
+    double weights = 0;
+    for (double& weight : w)
+    {
+      weight = std::max(0.0, std::min(1.0, weight));
+      weights += weight;
+    }
     for (int k = 0; k < this->NumberOfFields; ++k)
     {
       fields[k] = 0;
       for (int i = 0; i < 3; ++i)
       {
-        fields[k] += std::max(0.0, std::min(1.0, w[i])) * this->Fields[corners[i] * this->NumberOfFields + k];
-      }
-      double weights = 0;
-      for (int i = 0; i < 3; ++i)
-      {
-        weights += std::max(0.0, std::min(1.0, w[i]));
+        fields[k] += w[i] * this->Fields[corners[i] * this->NumberOfFields + k];
       }
       fields[k] /= weights > 0 ? weights : 1;
     }
-    return q;
   }
 
-private:
   struct Part {
-    std::vector<vtkIdType> Cells;
-    std::vector<std::array<int, 3>> Corners;
+    std::vector<vtkIdType> Cells; // input triangle of each locator cell
     vtkSmartPointer<vtkPolyData> Data;
     vtkSmartPointer<vtkStaticCellLocator> Locator;
   };
   std::map<int, Part> Parts;
   std::vector<Vector3> Points;
+  std::vector<std::array<int, 3>> Corners;
+  std::vector<std::vector<int>> PointTriangles;
+  const std::vector<int>& Labels;
   const std::vector<double>& Fields;
   int NumberOfFields;
 };
@@ -140,6 +222,7 @@ public:
   std::vector<char> Alive;
   std::vector<std::vector<int>> PointTriangles;
   std::vector<char> Feature; // on a border between labels: never moved or removed
+  std::vector<int> Home;     // the input triangle a point was last projected onto, or -1
 
   // The longest edge asked for between a and b.
   double Target(int a, int b) const
@@ -248,6 +331,7 @@ public:
     this->Fields.insert(this->Fields.end(), fields, fields + this->NumberOfFields);
     this->PointTriangles.emplace_back();
     this->Feature.push_back(feature ? 1 : 0);
+    this->Home.push_back(-1);
     return v;
   }
 
@@ -316,11 +400,13 @@ int SplitLongEdges(WorkingMesh& mesh, const ReferenceSurface& reference)
     // A midpoint on a border lies on the input already (the border's edges
     // are the input's, or halves of them); one inside a label is put onto it.
     Vector3 midpoint = 0.5 * (mesh.Points[a] + mesh.Points[b]);
+    int home = mesh.Home[a] >= 0 ? mesh.Home[a] : mesh.Home[b];
     if (!feature)
     {
-      midpoint = reference.Project(mesh.Labels[triangles[0]], midpoint, fields.data());
+      midpoint = reference.Project(mesh.Labels[triangles[0]], midpoint, mesh.Length(a, b), fields.data(), home);
     }
     const int m = mesh.AddPoint(midpoint, fields.data(), feature);
+    mesh.Home[m] = home;
     for (int t : std::vector<int>(triangles))
     {
       // (x, y, c) with x->y the edge in t's own order: (x, m, c) and (m, y, c).
@@ -535,7 +621,9 @@ void RelaxTangentially(WorkingMesh& mesh, const ReferenceSurface& reference)
     normal.normalize();
     const Vector3 old = mesh.Points[v];
     const Vector3 tangential = centroid + normal * normal.dot(old - centroid);
-    const Vector3 projected = reference.Project(mesh.Labels[triangles.front()], tangential, fields.data());
+    int home = mesh.Home[v];
+    const Vector3 projected =
+      reference.Project(mesh.Labels[triangles.front()], tangential, 0.5 * mesh.Fields[v * mesh.NumberOfFields], fields.data(), home);
     // A point that would land far from where it was is left there: the
     // nearest part of the input may be another vessel close by.
     if ((projected - tangential).norm() > 0.5 * mesh.Fields[v * mesh.NumberOfFields])
@@ -563,6 +651,7 @@ void RelaxTangentially(WorkingMesh& mesh, const ReferenceSurface& reference)
       continue;
     }
     std::copy(fields.begin(), fields.end(), mesh.Fields.begin() + v * mesh.NumberOfFields);
+    mesh.Home[v] = home;
   }
 }
 
@@ -653,6 +742,14 @@ RemeshedSurface RemeshToEdgeLength(vtkPolyData* surface, const std::vector<int>&
   }
   const std::vector<double> referenceFields(mesh.Fields);
   const ReferenceSurface reference(surface, boundaryIds, mesh.NumberOfFields, referenceFields);
+  mesh.Home.assign(numberOfPoints, -1);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    if (!mesh.Feature[v] && !mesh.PointTriangles[v].empty())
+    {
+      mesh.Home[v] = reference.TriangleAt(static_cast<int>(v), mesh.Labels[mesh.PointTriangles[v].front()]);
+    }
+  }
 
   // The slivers first: halve until no edge is long (each pass halves).
   for (int pass = 0; pass < 20 && SplitLongEdges(mesh, reference) > 0; ++pass)
