@@ -280,8 +280,13 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     keptMetric[v] = MetricPerEdgeLength * sizes.AxisEdgeLength[v];
     refinedMetric[v] = MetricPerEdgeLength * minimumSize[v];
   }
+  // Remeshed only where the wall itself is coarse (a decimated model's
+  // slivers); when only the caps are (a flat cut across a fine wall), TetGen
+  // splits their plane as it must, and a fine wall, noisy perhaps (a
+  // thresholded scan), stays as it is.
   RemeshedSurface remeshed;
-  if (!keepInput && parameters.RemeshCoarseWall)
+  if (!keepInput && parameters.RemeshCoarseWall &&
+    FractionOfLongEdges(surface, minimumSize, 1.5, &boundaryIds, WallId) > 0.01)
   {
     progress.Report("Meshing lumen", 0.05, "remeshing the coarse wall");
     remeshed = RemeshToEdgeLength(surface, boundaryIds, minimumSize, {refinedMetric});

@@ -126,13 +126,18 @@ std::vector<double> EstimateCrossSectionChange(vtkPolyData* surface, const std::
   return change;
 }
 
-double FractionOfLongEdges(vtkPolyData* surface, const std::vector<double>& minimumEdgeLength, double factor)
+double FractionOfLongEdges(vtkPolyData* surface, const std::vector<double>& minimumEdgeLength, double factor,
+  const std::vector<int>* boundaryIds, int onlyBoundaryId)
 {
   long long longEdges = 0, edges = 0;
   vtkIdType npts;
   const vtkIdType* pts;
   for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
   {
+    if (boundaryIds && (*boundaryIds)[c] != onlyBoundaryId)
+    {
+      continue;
+    }
     surface->GetCellPoints(c, npts, pts);
     for (vtkIdType i = 0; i < npts; ++i)
     {

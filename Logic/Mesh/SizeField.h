@@ -25,7 +25,9 @@ WallSizes ComputeWallSizes(vtkPolyData* surface, const std::vector<int>& boundar
 // MeshLumen keeps a surface as it is (TetGen -Y) when no more than 1 % of
 // its edges are longer than 1.5 x the minimum size (MinimumWallEdgeLength): a
 // few long slivers of an input surface must not force refining all of it.
-double FractionOfLongEdges(vtkPolyData* surface, const std::vector<double>& minimumEdgeLength, double factor);
+// With boundaryIds, only the edges of triangles tagged onlyBoundaryId count.
+double FractionOfLongEdges(vtkPolyData* surface, const std::vector<double>& minimumEdgeLength, double factor,
+  const std::vector<int>* boundaryIds = nullptr, int onlyBoundaryId = 0);
 
 // Per vertex, 0 where the local radius (smoothed over ten rings) stays about
 // the same along the wall and 1 where it changes by 0.6 of a unit per unit

@@ -36,6 +36,12 @@ constexpr int Iterations = 6;
 // own creases stay where they are.
 constexpr double MinimumNormalTurnCosine = 0.5;
 constexpr double FlatEdgeCosine = 0.866;
+// No operation leaves a triangle of shape quality (Quality) below this, or
+// below the worst of the triangles it replaces when they are worse: about
+// a 10 degree isosceles needle. Without it valence flips and smoothing on a
+// noisy thresholded wall (a stenosis' throat) left slivers and folds that
+// TetGen 1.5 asserts on.
+constexpr double MinimumQuality = 0.3;
 
 using Vector3 = Eigen::Vector3d;
 
@@ -242,6 +248,15 @@ public:
   {
     const double longest = std::max({this->Length(t[0], t[1]), this->Length(t[1], t[2]), this->Length(t[2], t[0])});
     return this->Normal(t).norm() > 1e-6 * longest * longest;
+  }
+
+  // 4 sqrt(3) area / sum of squared edges: 1 for an equilateral triangle, 0
+  // for a flat one.
+  double Quality(const std::array<int, 3>& t) const
+  {
+    const double squares = (this->Points[t[0]] - this->Points[t[1]]).squaredNorm() +
+      (this->Points[t[1]] - this->Points[t[2]]).squaredNorm() + (this->Points[t[2]] - this->Points[t[0]]).squaredNorm();
+    return squares > 0 ? 2 * std::sqrt(3.0) * this->Normal(t).norm() / squares : 0;
   }
 
   // The alive triangles holding edge a-b.
@@ -476,6 +491,12 @@ int CollapseShortEdges(WorkingMesh& mesh)
         return false;
       }
     }
+    double worstBefore = 1;
+    for (int t : mesh.PointTriangles[from])
+    {
+      worstBefore = std::min(worstBefore, mesh.Quality(mesh.Triangles[t]));
+    }
+    const double allowed = std::min(MinimumQuality, worstBefore);
     for (int t : mesh.PointTriangles[from])
     {
       if (t == triangles[0] || t == triangles[1])
@@ -489,7 +510,7 @@ int CollapseShortEdges(WorkingMesh& mesh)
         v = v == from ? to : v;
       }
       const Vector3 after = mesh.Normal(moved);
-      if (mesh.AllFeature(moved) || !mesh.NotFlat(moved) ||
+      if (mesh.AllFeature(moved) || !mesh.NotFlat(moved) || mesh.Quality(moved) < allowed ||
         after.dot(before) < MinimumNormalTurnCosine * after.norm() * before.norm())
       {
         return false;
@@ -569,7 +590,10 @@ int FlipTowardRegularValence(WorkingMesh& mesh)
     }
     const int x = tri[0], y = tri[1];
     const std::array<int, 3> first = {x, d, c}, second = {y, c, d};
-    if (mesh.AllFeature(first) || mesh.AllFeature(second) || !mesh.NotFlat(first) || !mesh.NotFlat(second))
+    const double allowed =
+      std::min(MinimumQuality, std::min(mesh.Quality(mesh.Triangles[t0]), mesh.Quality(mesh.Triangles[t1])));
+    if (mesh.AllFeature(first) || mesh.AllFeature(second) || !mesh.NotFlat(first) || !mesh.NotFlat(second) ||
+      mesh.Quality(first) < allowed || mesh.Quality(second) < allowed)
     {
       continue;
     }
@@ -631,9 +655,11 @@ void RelaxTangentially(WorkingMesh& mesh, const ReferenceSurface& reference)
       continue;
     }
     std::vector<Vector3> before;
+    double allowed = MinimumQuality;
     for (int t : triangles)
     {
       before.push_back(mesh.Normal(mesh.Triangles[t]));
+      allowed = std::min(allowed, mesh.Quality(mesh.Triangles[t]));
     }
     mesh.Points[v] = projected;
     // No triangle may turn far, nor away from the point's normal, nor
@@ -643,7 +669,8 @@ void RelaxTangentially(WorkingMesh& mesh, const ReferenceSurface& reference)
     {
       const Vector3 after = mesh.Normal(mesh.Triangles[triangles[i]]);
       folded = after.dot(before[i]) < MinimumNormalTurnCosine * after.norm() * before[i].norm() ||
-        after.dot(normal) <= 0 || !mesh.NotFlat(mesh.Triangles[triangles[i]]);
+        after.dot(normal) <= 0 || !mesh.NotFlat(mesh.Triangles[triangles[i]]) ||
+        mesh.Quality(mesh.Triangles[triangles[i]]) < allowed;
     }
     if (folded)
     {
