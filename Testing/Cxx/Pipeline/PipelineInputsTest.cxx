@@ -11,6 +11,7 @@
 #include "BranchingPhantoms.h"
 #include "FlowCenterlinePipeline.h"
 #include "InputPhantoms.h"
+#include "NamedPhantoms.h"
 #include "PhantomModifiers.h"
 #include "PipelineAccuracy.h"
 #include "SurfaceCheck.h"
@@ -230,8 +231,9 @@ int SurfaceStrays()
 
 // Models decimated hard, as planning tools and Slicer's decimation leave
 // them: the flat ends kept, the wall long slivers from end to end. Meshed
-// with the defaults (the wall is refined), whose few long wall tetrahedra
-// once made every isobar look narrower than a cell.
+// with the defaults (the wall is remeshed, SurfaceRemeshing.h); TetGen's
+// own refinement of such walls once left long tetrahedra that made every
+// isobar look narrower than a cell.
 int Decimated()
 {
   auto decimated = [](const fc::Phantom& phantom, vtkIdType triangles) {
@@ -299,6 +301,12 @@ int Decimated()
   const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, 32);
   const fc::VesselInput yInput = fc::ResolveEndpoints(decimated(y, 600), GivenEndpoints(y), "decimated Y");
   FC_CHECK(Check({ "decimated Y", &y, Junction, 0.01, false }, yInput, run(yInput)));
+  // Three branches from one point: the remeshed wall meets itself at the
+  // crotches, where a careless remesh folds or crosses.
+  const fc::Phantom trifurcation = fc::MakeNamedPhantom("trifurcation");
+  const fc::VesselInput triInput =
+    fc::ResolveEndpoints(decimated(trifurcation, 800), GivenEndpoints(trifurcation), "decimated trifurcation");
+  FC_CHECK(Check({ "decimated trifurcation", &trifurcation, Junction, 0.01, false }, triInput, run(triInput)));
   return EXIT_SUCCESS;
 }
 
