@@ -6,6 +6,7 @@
 #include "SelfIntersections.h"
 #include "SizeField.h"
 #include "SurfaceRemeshing.h"
+#include "TetGenExchange.h"
 #include "TetGenRunner.h"
 
 #include <Eigen/Geometry>
@@ -129,17 +130,7 @@ void FillTetGenInput(vtkPolyData* surface, const std::vector<int>& boundaryIds, 
     vtkIdType npts;
     const vtkIdType* pts;
     surface->GetCellPoints(c, npts, pts);
-    tetgenio::facet& facet = in.facetlist[c];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      facet.polygonlist[0].vertexlist[i] = static_cast<int>(pts[i]);
-    }
+    SetTriangleFacet(in.facetlist[c], static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]));
     in.facetmarkerlist[c] = boundaryIds[c] + 1;
   }
 }

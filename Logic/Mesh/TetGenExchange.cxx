@@ -13,6 +13,16 @@
 
 namespace fc {
 
+void SetTriangleFacet(tetgenio::facet& facet, int a, int b, int c)
+{
+  tetgenio::init(&facet);
+  facet.numberofpolygons = 1;
+  facet.polygonlist = new tetgenio::polygon[1];
+  tetgenio::init(&facet.polygonlist[0]);
+  facet.polygonlist[0].numberofvertices = 3;
+  facet.polygonlist[0].vertexlist = new int[3]{a, b, c};
+}
+
 namespace {
 
 constexpr char Magic[8] = {'F', 'C', 'T', 'E', 'T', 'G', 'E', 'N'};
@@ -250,14 +260,7 @@ std::string ReadTetGenInput(const std::string& path, tetgenio& in)
   in.facetlist = new tetgenio::facet[numberOfFacets > 0 ? numberOfFacets : 1];
   for (int f = 0; f < numberOfFacets; ++f)
   {
-    tetgenio::facet& facet = in.facetlist[f];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    std::copy(triangles.begin() + 3 * f, triangles.begin() + 3 * f + 3, facet.polygonlist[0].vertexlist);
+    SetTriangleFacet(in.facetlist[f], triangles[3 * f], triangles[3 * f + 1], triangles[3 * f + 2]);
   }
   if (reader.Flag())
   {

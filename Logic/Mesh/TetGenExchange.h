@@ -13,6 +13,10 @@
 
 namespace fc {
 
+// Makes `facet` one polygon: the triangle of input points a, b, c (the only
+// kind of facet MeshLumen gives TetGen).
+void SetTriangleFacet(tetgenio::facet& facet, int a, int b, int c);
+
 // Writes the points, the point metrics (if any) and the triangular facets
 // with their markers of `in` (TetGen's input as MeshLumen builds it: one
 // polygon of three vertices per facet, firstnumber 0). Throws ComputeError

@@ -61,14 +61,7 @@ void MakeInput(tetgenio& in)
   in.facetmarkerlist = new int[4]{ 1, 2, 2, 3 };
   for (int f = 0; f < 4; ++f)
   {
-    tetgenio::facet& facet = in.facetlist[f];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    std::copy(faces[f], faces[f] + 3, facet.polygonlist[0].vertexlist);
+    fc::SetTriangleFacet(in.facetlist[f], faces[f][0], faces[f][1], faces[f][2]);
   }
 }
 
