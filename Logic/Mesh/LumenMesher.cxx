@@ -265,11 +265,18 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
   // CellsAcrossDiameter cost 3.8 times the tetrahedra (736k instead of
   // 196k on a decimated 12-outlet tree; 390k at 6), with every accuracy
   // test within its bound either way.
-  std::vector<double> keptMetric(numberOfPoints), refinedMetric(numberOfPoints);
+  // A remeshed wall is kept like an input one: its cells grow toward the
+  // axis by the same factor (WallRefinement, or StraightWallRefinement where
+  // the cross-section keeps). Sized at the wall's size throughout, the
+  // decimated 12-outlet tree took 69,669 tetrahedra; grown, 28,036, its
+  // distance to the true axis 1.40 instead of 1.37 % of R, every accuracy
+  // test within its bound.
+  std::vector<double> keptMetric(numberOfPoints), refinedMetric(numberOfPoints), remeshedMetric(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     keptMetric[v] = MetricPerEdgeLength * sizes.AxisEdgeLength[v];
     refinedMetric[v] = MetricPerEdgeLength * minimumSize[v];
+    remeshedMetric[v] = refinedMetric[v] * sizes.AxisEdgeLength[v] / wallSize[v];
   }
   // Remeshed only where the wall itself is coarse (a decimated model's
   // slivers); when only the caps are (a flat cut across a fine wall), TetGen
@@ -280,7 +287,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     FractionOfLongEdges(surface, minimumSize, 1.5, &boundaryIds, WallId) > 0.01)
   {
     progress.Report("Meshing lumen", 0.05, "remeshing the coarse wall");
-    remeshed = RemeshToEdgeLength(surface, boundaryIds, minimumSize, {refinedMetric});
+    remeshed = RemeshToEdgeLength(surface, boundaryIds, minimumSize, {remeshedMetric});
     // A remesh that crosses itself (two vessels closer than the mesh size)
     // is dropped: TetGen then refines the input's wall.
     const bool crossing = remeshed.Surface && !FindSelfIntersections(remeshed.Surface, 1, progress).empty();
