@@ -38,14 +38,15 @@ struct MeshParameters {
   // of its edges are longer than 1.5 x local diameter / MinimumCellsAcrossDiameter;
   // otherwise its wall is remeshed to edges no longer than the
   // MinimumCellsAcrossDiameter size (RemeshCoarseWall; before, TetGen refined
-  // it) and the interior is sized from it. 4, not 6: a wall TetGen refines comes
-  // out at about 0.6 of the size asked for (branches of R 1.5 mm: 0.42 mm
-  // edges for 0.67 mm), and 4 gives the benchmark's decimated 12-outlet tree
-  // 196k instead of 390k tetrahedra, 7.5 instead of 11.6 s (whole process),
-  // at the same distance to its true axis (1.43 against 1.46 % of R);
-  // of the 30 accuracy figures of the flat-end, open-rim and labelmap tests
-  // one moved (a stenosis, 0.024 to 0.037 % of R). At 3 an outlet of that tree
-  // goes unreached.
+  // it) and the interior is sized from it as for a kept wall. 4, not 6 (chosen
+  // when TetGen refined such walls): a wall TetGen refined came out at about
+  // 0.6 of the size asked for (branches of R 1.5 mm: 0.42 mm edges for
+  // 0.67 mm), and 4 gave the benchmark's decimated 12-outlet tree 196k
+  // instead of 390k tetrahedra, 7.5 instead of 11.6 s (whole process), at the
+  // same distance to its true axis (1.43 against 1.46 % of R); of the 30
+  // accuracy figures of the flat-end, open-rim and labelmap tests one moved
+  // (a stenosis, 0.024 to 0.037 % of R). At 3 an outlet of that tree went
+  // unreached. Remeshed at 4, the tree takes 28k tetrahedra.
   double MinimumCellsAcrossDiameter = 4;
   // TetGen -q radius-edge ratio bound (> 1.1; smaller is better shaped, more cells).
   double RadiusEdgeRatio = 1.5;
