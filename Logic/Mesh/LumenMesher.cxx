@@ -265,18 +265,20 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
   // CellsAcrossDiameter cost 3.8 times the tetrahedra (736k instead of
   // 196k on a decimated 12-outlet tree; 390k at 6), with every accuracy
   // test within its bound either way.
-  // A remeshed wall is kept like an input one: its cells grow toward the
-  // axis by the same factor (WallRefinement, or StraightWallRefinement where
-  // the cross-section keeps). Sized at the wall's size throughout, the
-  // decimated 12-outlet tree took 69,669 tetrahedra; grown, 28,036, its
-  // distance to the true axis 1.40 instead of 1.37 % of R, every accuracy
-  // test within its bound.
+  // A remeshed wall is kept like an input one, its cells growing toward the
+  // axis by WallRefinement; not by StraightWallRefinement as a kept wall's
+  // straight parts do, since the remeshed wall is already at the coarser
+  // MinimumCellsAcrossDiameter size. On the decimated 12-outlet tree: 69,669
+  // tetrahedra held at the wall's size, 42,857 grown by 1.25, 28,036 by the
+  // kept walls' factors; but those put a stenosis decimated by 95-98 % 1.6-
+  // 2.4 % of R off its axis, against 0.45-0.78 % grown by 1.25 (0.44-1.03 %
+  // at the wall's size).
   std::vector<double> keptMetric(numberOfPoints), refinedMetric(numberOfPoints), remeshedMetric(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     keptMetric[v] = MetricPerEdgeLength * sizes.AxisEdgeLength[v];
     refinedMetric[v] = MetricPerEdgeLength * minimumSize[v];
-    remeshedMetric[v] = refinedMetric[v] * sizes.AxisEdgeLength[v] / wallSize[v];
+    remeshedMetric[v] = refinedMetric[v] * parameters.WallRefinement;
   }
   // Remeshed only where the wall itself is coarse (a decimated model's
   // slivers); when only the caps are (a flat cut across a fine wall), TetGen

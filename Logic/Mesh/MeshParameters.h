@@ -46,7 +46,7 @@ struct MeshParameters {
   // same distance to its true axis (1.43 against 1.46 % of R); of the 30
   // accuracy figures of the flat-end, open-rim and labelmap tests one moved
   // (a stenosis, 0.024 to 0.037 % of R). At 3 an outlet of that tree went
-  // unreached. Remeshed at 4, the tree takes 28k tetrahedra.
+  // unreached. Remeshed at 4, the tree takes 43k tetrahedra.
   double MinimumCellsAcrossDiameter = 4;
   // TetGen -q radius-edge ratio bound (> 1.1; smaller is better shaped, more cells).
   double RadiusEdgeRatio = 1.5;

@@ -1,5 +1,6 @@
 #include "SurfaceRemeshing.h"
 
+#include "CappedSurface.h" // BoundaryIdArrayName
 #include "ClosestPointOnTriangle.h"
 
 #include <Eigen/Core>
@@ -756,7 +757,7 @@ RemeshedSurface RemeshToEdgeLength(vtkPolyData* surface, const std::vector<int>&
   {
     return result;
   }
-  // Points on a border between labels, and points touching two labels.
+  // Points where two labels meet.
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     for (int t : mesh.PointTriangles[v])
@@ -803,7 +804,7 @@ RemeshedSurface RemeshToEdgeLength(vtkPolyData* surface, const std::vector<int>&
   result.PointFields.assign(pointFields.size(), {});
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIntArray> labels;
-  labels->SetName("BoundaryId");
+  labels->SetName(BoundaryIdArrayName);
   for (size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
     if (!mesh.Alive[t])

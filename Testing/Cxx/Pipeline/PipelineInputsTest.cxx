@@ -301,6 +301,13 @@ int Decimated()
   const fc::Phantom y = fc::MakeYBifurcation(1.0, 0.8, M_PI / 3, 6.0, 6.0, 32);
   const fc::VesselInput yInput = fc::ResolveEndpoints(decimated(y, 600), GivenEndpoints(y), "decimated Y");
   FC_CHECK(Check({ "decimated Y", &y, Junction, 0.01, false }, yInput, run(yInput)));
+  // A 70 % stenosis decimated by 95 %: the size field changes fastest here,
+  // and an interior grown too fast from the remeshed wall put it 2.2 % of R
+  // off its axis.
+  const fc::Phantom stenosis = fc::MakeNamedPhantom("stenosis");
+  const fc::VesselInput stenosisInput =
+    fc::ResolveEndpoints(decimated(stenosis, 800), GivenEndpoints(stenosis), "decimated stenosis");
+  FC_CHECK(Check({ "decimated stenosis", &stenosis, {}, 0.01, false }, stenosisInput, run(stenosisInput)));
   // Three branches from one point: the remeshed wall meets itself at the
   // crotches, where a careless remesh folds or crosses.
   const fc::Phantom trifurcation = fc::MakeNamedPhantom("trifurcation");
