@@ -135,17 +135,6 @@ void FillTetGenInput(vtkPolyData* surface, const std::vector<int>& boundaryIds, 
   }
 }
 
-std::vector<int> BoundaryIdsOf(vtkPolyData* surface)
-{
-  vtkDataArray* tags = surface->GetCellData()->GetArray(BoundaryIdArrayName);
-  std::vector<int> ids(surface->GetNumberOfCells());
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-  {
-    ids[c] = static_cast<int>(tags->GetTuple1(c));
-  }
-  return ids;
-}
-
 // TetGen 1.5 as packaged crashes (instead of throwing) on a self-
 // intersecting PLC: in process that ends the program; in the helper it is an
 // error, found before meshing here rather than after the crash. Our grid
@@ -319,7 +308,7 @@ TetMesh MeshLumen(const CappedSurface& capped, const MeshParameters& parameters,
     tetgenio in, out;
     if (remeshed.Surface)
     {
-      FillTetGenInput(remeshed.Surface, BoundaryIdsOf(remeshed.Surface), remeshed.PointFields[0], in);
+      FillTetGenInput(remeshed.Surface, remeshed.BoundaryIds, remeshed.PointFields[0], in);
     }
     else
     {

@@ -287,6 +287,17 @@ public:
     return -1;
   }
 
+  // The corners of t in its own order, rotated so that the last is c.
+  std::array<int, 3> EndingAt(int t, int c) const
+  {
+    std::array<int, 3> tri = this->Triangles[t];
+    while (tri[2] != c)
+    {
+      std::rotate(tri.begin(), tri.begin() + 1, tri.end());
+    }
+    return tri;
+  }
+
   void Neighbours(int v, std::vector<int>& result) const
   {
     result.clear();
@@ -423,19 +434,13 @@ int SplitLongEdges(WorkingMesh& mesh, const ReferenceSurface& reference)
     }
     const int m = mesh.AddPoint(midpoint, fields.data(), feature);
     mesh.Home[m] = home;
-    for (int t : std::vector<int>(triangles))
+    for (int t : triangles)
     {
       // (x, y, c) with x->y the edge in t's own order: (x, m, c) and (m, y, c).
-      std::array<int, 3> tri = mesh.Triangles[t];
       const int c = mesh.Opposite(t, a, b);
-      while (tri[2] != c)
-      {
-        std::rotate(tri.begin(), tri.begin() + 1, tri.end());
-      }
-      const int x = tri[0], y = tri[1];
-      const int label = mesh.Labels[t];
+      const int y = mesh.EndingAt(t, c)[1];
       mesh.ReplaceCorner(t, y, m); // t becomes (x, m, c)
-      mesh.AddTriangle({m, y, c}, label);
+      mesh.AddTriangle({m, y, c}, mesh.Labels[t]);
     }
     ++split;
   }
@@ -584,11 +589,7 @@ int FlipTowardRegularValence(WorkingMesh& mesh)
       continue;
     }
     // t0 holds a->b in its order (a, b, c); the new pair is (a, d, c), (b, c, d).
-    std::array<int, 3> tri = mesh.Triangles[t0];
-    while (tri[2] != c)
-    {
-      std::rotate(tri.begin(), tri.begin() + 1, tri.end());
-    }
+    const std::array<int, 3> tri = mesh.EndingAt(t0, c);
     const int x = tri[0], y = tri[1];
     const std::array<int, 3> first = {x, d, c}, second = {y, c, d};
     const double allowed =
@@ -827,6 +828,7 @@ RemeshedSurface RemeshToEdgeLength(vtkPolyData* surface, const std::vector<int>&
     }
     polys->InsertNextCell(3, ids);
     labels->InsertNextValue(mesh.Labels[t]);
+    result.BoundaryIds.push_back(mesh.Labels[t]);
   }
   result.Surface = vtkSmartPointer<vtkPolyData>::New();
   result.Surface->SetPoints(points);

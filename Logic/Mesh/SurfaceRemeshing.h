@@ -20,6 +20,7 @@ struct RemeshedSurface {
   // Triangles with the input's "BoundaryId" of each; null when no remesh
   // could be made that keeps the surface closed and manifold.
   vtkSmartPointer<vtkPolyData> Surface;
+  std::vector<int> BoundaryIds; // of each triangle of Surface, as its cell array holds them
   // Each of the input's point fields at the new points, interpolated on the
   // input triangle a point lies on.
   std::vector<std::vector<double>> PointFields;
